@@ -1,0 +1,9 @@
+# Micro-benchmarks (Google Benchmark), gathered in one program: errt_micro_benchmarks.
+find_package(benchmark REQUIRED)
+
+add_executable(errt_micro_benchmarks
+  MapBenchmarks.cpp
+)
+target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark benchmark::benchmark_main
+  errt_build_options)

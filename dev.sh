@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# One entry point for setting up, building and running ERRT on Debian 12.
+#
+#   ./dev.sh run        install what is missing, build, run the main job (see README)
+#   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
+#   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
+#   ./dev.sh deps       only install the Debian packages the project needs
+#
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores), ERRT_WERROR=1 for -Werror.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  cmake g++ make pkg-config git
+  libompl-dev liboctomap-dev coinor-libipopt-dev libeigen3-dev
+  libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev libcli11-dev libassimp-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib ompl-demos doxygen
+)
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-$(nproc)}
+
+log() { printf '[dev.sh] %s\n' "$*"; }
+
+install_deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing Debian packages: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+configure_and_build() {  # configure_and_build <dir> [cmake args...]
+  local dir=$1
+  shift
+  local werror=OFF
+  [ "${ERRT_WERROR:-0}" = "1" ] && werror=ON
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DERRT_WARNINGS_AS_ERRORS="$werror" "$@" >"$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log"; return 1; }
+  cmake --build "$dir" -j "$JOBS"
+}
+
+run_consumer() {  # build tests/consumer against an installed copy of the package
+  local prefix="$PWD/$BUILD_DIR/install"
+  cmake --install "$BUILD_DIR" --prefix "$prefix" >/dev/null
+  cmake -S tests/consumer -B "$BUILD_DIR/consumer" -DCMAKE_PREFIX_PATH="$prefix" >"$BUILD_DIR/consumer.log" 2>&1 ||
+    { cat "$BUILD_DIR/consumer.log"; return 1; }
+  cmake --build "$BUILD_DIR/consumer" -j "$JOBS" >>"$BUILD_DIR/consumer.log" 2>&1 ||
+    { cat "$BUILD_DIR/consumer.log"; return 1; }
+  LD_LIBRARY_PATH="$prefix/lib:${LD_LIBRARY_PATH:-}" "$BUILD_DIR/consumer/errt_consumer"
+  log "installed-package consumer: OK"
+}
+
+cmd=${1:-}
+case "$cmd" in
+  deps)
+    install_deps
+    ;;
+  run)
+    install_deps
+    mkdir -p "$BUILD_DIR"
+    configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF
+    out=${OUT_DIR:-results/cave}
+    mkdir -p "$out"
+    "$BUILD_DIR/src/cli/errt" world generate cave --seed 1 --out "$out/world.bt"
+    "$BUILD_DIR/src/cli/errt" world info "$out/world.bt"
+    ;;
+  test)
+    install_deps
+    mkdir -p "$BUILD_DIR"
+    configure_and_build "$BUILD_DIR"
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    run_consumer
+    ;;
+  sanitize)
+    install_deps
+    BUILD_DIR=build-sanitize
+    mkdir -p "$BUILD_DIR"
+    configure_and_build "$BUILD_DIR" -DERRT_SANITIZE=ON -DERRT_BUILD_BENCHMARKS=OFF -DERRT_BUILD_EXAMPLES=OFF \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    ;;
+  *)
+    sed -n '2,10p' "$0"
+    exit 2
+    ;;
+esac

@@ -1,0 +1,15 @@
+# `cmake --build build --target docs` renders the public API with Doxygen into build/docs/html.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME "ERRT")
+  set(DOXYGEN_PROJECT_BRIEF "Exploration-RRT planning library")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(DOXYGEN_USE_MDFILE_AS_MAINPAGE ${CMAKE_CURRENT_SOURCE_DIR}/index.md)
+  set(DOXYGEN_EXTRACT_ALL NO)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED YES)
+  set(DOXYGEN_EXCLUDE_SYMBOLS "detail")
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/planners/include
+    ${CMAKE_CURRENT_SOURCE_DIR} COMMENT "Doxygen documentation of the public API")
+else()
+  add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "Doxygen not found: apt-get install doxygen")
+endif()

@@ -1,0 +1,7 @@
+# Example programs: each one shows one way to use errt.
+function(errt_add_example name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE errt::errt errt_build_options)
+endfunction()
+
+errt_add_example(example_validity_checker validity_checker.cpp)

@@ -1,0 +1,236 @@
+#pragma once
+
+#include <errt/map/Bounds.h>
+#include <errt/map/RayHit.h>
+#include <errt/map/VoxelState.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace octomap
+{
+    class OcTree;
+}
+
+namespace errt
+{
+    /**
+     * @brief Dense snapshot of an OctoMap on a regular grid: the paper's grid G, with O(1) voxel state,
+     * exact robot-sphere and swept-sphere checks, and an exact 3D DDA ray traversal.
+     *
+     * The grid covers the bounds (the paper's V_map) expanded outward to whole voxels of size
+     * resolution() (the paper's g_res), aligned to multiples of the resolution in world coordinates, so
+     * that its voxels coincide with the octree's voxels. Each voxel is free, occupied or unknown; a voxel
+     * absent from the octree is unknown. A coarser grid pools the octree's voxels: a coarse voxel is
+     * occupied if any of its fine voxels is occupied, else unknown if any is unknown, else free.
+     * Everything outside the grid is unknown.
+     *
+     * A voxel is @e blocked when it is occupied, or unknown while unknownIsObstacle() (the paper's
+     * default). The robot is a sphere of robotRadius(); a sphere collides when its distance to a blocked
+     * voxel's closed box is strictly less than the radius.
+     *
+     * The snapshot is immutable after construction: all queries are const and thread-safe.
+     * See docs/planning-map.md for the exact semantics.
+     */
+    class PlanningMap
+    {
+    public:
+        /** @brief Construction options. */
+        struct Options
+        {
+            /** Grid resolution g_res in metres; 0 selects the octree's own. Must be an integer multiple of the
+             * octree's resolution. */
+            double resolution{0.0};
+            /** Robot sphere radius in metres (>= 0). */
+            double robotRadius{0.0};
+            /** Treat unknown voxels as obstacles for the robot (the paper's default). */
+            bool unknownIsObstacle{true};
+        };
+
+        /**
+         * @brief Snapshot @p tree inside @p bounds.
+         * @throws errt::Exception for a null or empty tree, invalid bounds or bounds that do not overlap the
+         * tree's known voxels, a negative or non-finite radius, or a resolution that is not a positive integer
+         * multiple of the octree's.
+         */
+        PlanningMap(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Options &options);
+
+        /** @brief The octree this snapshot was taken from. */
+        const std::shared_ptr<const octomap::OcTree> &tree() const { return tree_; }
+        /** @brief The bounds given at construction (V_map). */
+        const Bounds &bounds() const { return bounds_; }
+        /** @brief Grid resolution g_res in metres. */
+        double resolution() const { return resolution_; }
+        /** @brief Robot sphere radius in metres. */
+        double robotRadius() const { return robotRadius_; }
+        /** @brief Whether unknown voxels block the robot. */
+        bool unknownIsObstacle() const { return unknownIsObstacle_; }
+        /** @brief World coordinates of the lower corner of voxel (0, 0, 0). */
+        const Eigen::Vector3d &origin() const { return origin_; }
+        /** @brief Number of voxels along each axis. */
+        const Eigen::Vector3i &dims() const { return dims_; }
+        /** @brief Total number of voxels in the grid. */
+        std::size_t voxelCount() const { return states_.size(); }
+
+        /** @brief True when @p v is a voxel of the grid. */
+        bool isInside(const Eigen::Vector3i &v) const
+        {
+            return v.x() >= 0 && v.y() >= 0 && v.z() >= 0 && v.x() < dims_.x() && v.y() < dims_.y() &&
+                   v.z() < dims_.z();
+        }
+        /** @brief Voxel containing point @p p (voxels are half-open: [lo, hi)). May lie outside the grid. */
+        Eigen::Vector3i indexOf(const Eigen::Vector3d &p) const
+        {
+            return ((p - origin_) * inverseResolution_).array().floor().cast<int>();
+        }
+        /** @brief World coordinates of the centre of voxel @p v. */
+        Eigen::Vector3d centerOf(const Eigen::Vector3i &v) const
+        {
+            return origin_ + (v.cast<double>().array() + 0.5).matrix() * resolution_;
+        }
+        /** @brief Position of voxel @p v in the dense arrays (x fastest). @p v must be inside. */
+        std::size_t linearIndex(const Eigen::Vector3i &v) const
+        {
+            return static_cast<std::size_t>(v.x()) +
+                   static_cast<std::size_t>(dims_.x()) *
+                       (static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(dims_.y()) * v.z());
+        }
+        /** @brief Voxel at linear position @p i. */
+        Eigen::Vector3i voxelAt(std::size_t i) const;
+
+        /** @brief State of voxel @p v; Unknown outside the grid. O(1). */
+        VoxelState state(const Eigen::Vector3i &v) const
+        {
+            return isInside(v) ? static_cast<VoxelState>(states_[linearIndex(v)]) : VoxelState::Unknown;
+        }
+        /** @brief State of the voxel containing @p p. */
+        VoxelState stateAt(const Eigen::Vector3d &p) const { return state(indexOf(p)); }
+        /** @brief True when voxel @p v is blocked for the robot (see the class description). */
+        bool isBlocked(const Eigen::Vector3i &v) const { return isBlockedState(state(v)); }
+        /** @brief True when a voxel in state @p s is blocked for the robot. */
+        bool isBlockedState(VoxelState s) const
+        {
+            return s == VoxelState::Occupied || (s == VoxelState::Unknown && unknownIsObstacle_);
+        }
+        /** @brief Number of voxels of the grid in state @p s. */
+        std::size_t count(VoxelState s) const;
+
+        /** @brief True when @p p lies inside bounds() (closed box). */
+        bool inBounds(const Eigen::Vector3d &p) const { return bounds_.contains(p); }
+
+        /**
+         * @brief True when the robot sphere centred at @p p touches no blocked voxel. Does not check bounds().
+         * Non-finite points are never free.
+         */
+        bool isSphereFree(const Eigen::Vector3d &p) const;
+
+        /**
+         * @brief True when the sphere swept from @p a to @p b touches no blocked voxel (exact capsule test).
+         */
+        bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+
+        /**
+         * @brief Exact Euclidean distance from @p p to the closest blocked voxel box; 0 inside a blocked voxel,
+         * infinity when nothing is blocked.
+         */
+        double distanceToBlocked(const Eigen::Vector3d &p) const;
+
+        /**
+         * @brief Traverse the voxels of segment @p from -> @p to (3D DDA) and report the first blocking one.
+         *
+         * Occupied voxels always block; unknown voxels block when @p unknownBlocks. The voxel containing
+         * @p from never blocks; the voxel containing @p to blocks only when @p endVoxelBlocks. Where the
+         * segment passes exactly through a voxel edge or corner, the voxels sharing it are visited too.
+         */
+        RayHit castRay(const Eigen::Vector3d &from, const Eigen::Vector3d &to, bool unknownBlocks = true,
+                       bool endVoxelBlocks = false) const;
+
+        /**
+         * @brief Line of sight from @p sensor to the centre of voxel @p target: no occupied or unknown voxel
+         * other than the target and the sensor's own voxel lies on the segment (the paper's rule).
+         */
+        bool hasLineOfSight(const Eigen::Vector3d &sensor, const Eigen::Vector3i &target) const
+        {
+            return !castRay(sensor, centerOf(target), true, false).blocked;
+        }
+
+        /** @brief Call @p f(voxel) for every unknown voxel whose centre lies in the closed box [lo, hi]. */
+        template <typename F>
+        void forEachUnknownInBox(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, F &&f) const
+        {
+            Eigen::Vector3i a, b;
+            if (!clipCenters(lo, hi, a, b))
+                return;
+            for (int z = a.z(); z <= b.z(); ++z)
+                for (int y = a.y(); y <= b.y(); ++y)
+                {
+                    std::size_t i = linearIndex(Eigen::Vector3i(a.x(), y, z));
+                    for (int x = a.x(); x <= b.x(); ++x, ++i)
+                        if (states_[i] == static_cast<std::uint8_t>(VoxelState::Unknown))
+                            f(Eigen::Vector3i(x, y, z));
+                }
+        }
+
+        /**
+         * @brief Call @p f(voxel) for every unknown voxel whose centre lies in the vertical cylinder of
+         * radius @p radius around @p axis (horizontal distance) with z in [zMin, zMax].
+         */
+        template <typename F>
+        void forEachUnknownInCylinder(const Eigen::Vector3d &axis, double radius, double zMin, double zMax,
+                                      F &&f) const
+        {
+            const double r2 = radius * radius;
+            forEachUnknownInBox(Eigen::Vector3d(axis.x() - radius, axis.y() - radius, zMin),
+                                Eigen::Vector3d(axis.x() + radius, axis.y() + radius, zMax),
+                                [&](const Eigen::Vector3i &v) {
+                                    const Eigen::Vector3d c = centerOf(v);
+                                    const double dx = c.x() - axis.x(), dy = c.y() - axis.y();
+                                    if (dx * dx + dy * dy <= r2)
+                                        f(v);
+                                });
+        }
+
+        /** @brief All unknown voxels whose centre lies in the closed box [lo, hi]. */
+        std::vector<Eigen::Vector3i> unknownInBox(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi) const;
+
+        /** @brief Raw voxel states (VoxelState values, x fastest). */
+        const std::vector<std::uint8_t> &states() const { return states_; }
+
+    private:
+        bool clipCenters(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, Eigen::Vector3i &a,
+                         Eigen::Vector3i &b) const;
+        void buildSnapshot();
+        void buildClearanceFlags();
+        bool sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const;
+        bool segmentHitsNeighbours(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                   const Eigen::Vector3i &cell) const;
+        bool blockedOrOutside(const Eigen::Vector3i &v) const
+        {
+            return isInside(v) ? (flags_[linearIndex(v)] & kBlocked) != 0 : unknownIsObstacle_;
+        }
+        Eigen::Vector3d boxMin(const Eigen::Vector3i &v) const { return origin_ + v.cast<double>() * resolution_; }
+
+        static constexpr std::uint8_t kBlocked = 1;  // voxel is blocked
+        static constexpr std::uint8_t kSafe = 2;     // every point of the voxel is >= robot radius from blocked
+
+        std::shared_ptr<const octomap::OcTree> tree_;
+        Bounds bounds_;
+        double resolution_{0.0};
+        double inverseResolution_{0.0};
+        double robotRadius_{0.0};
+        bool unknownIsObstacle_{true};
+        int poolFactor_{1};
+        Eigen::Vector3d origin_{Eigen::Vector3d::Zero()};
+        Eigen::Vector3i originIndex_{Eigen::Vector3i::Zero()};  // origin_ / resolution_
+        Eigen::Vector3i dims_{Eigen::Vector3i::Zero()};
+        std::vector<std::uint8_t> states_;
+        std::vector<std::uint8_t> flags_;
+        std::vector<Eigen::Vector3i> neighbourOffsets_;  // cells whose box lies closer than robotRadius_ to a cell
+    };
+}  // namespace errt

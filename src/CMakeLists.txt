@@ -1,0 +1,48 @@
+# The errt library: map layer, worlds, sensor and exploration, NMPC, objectives; the planners
+# in ../planners add their sources to the same target.
+add_library(errt)
+add_library(errt::errt ALIAS errt)
+
+target_sources(errt PRIVATE
+  # map
+  map/PlanningMap.cpp
+  map/OctoMapValidityChecker.cpp
+  map/VoxelMotionValidator.cpp
+  map/StatePosition.cpp
+  # world
+  # sensor
+  # exploration
+  # nmpc
+  # objectives
+)
+
+target_include_directories(errt PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planners/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(errt
+  PUBLIC errt::ompl errt::octomap Eigen3::Eigen Boost::boost
+  PRIVATE PkgConfig::ERRT_IPOPT $<BUILD_INTERFACE:errt_build_options>)
+set_target_properties(errt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME errt)
+target_compile_features(errt PUBLIC cxx_std_17)
+
+# Installation and the CMake package.
+include(CMakePackageConfigHelpers)
+set(ERRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/errt)
+install(TARGETS errt EXPORT errtTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/errt ${PROJECT_SOURCE_DIR}/planners/include/errt
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT errtTargets NAMESPACE errt:: DESTINATION ${ERRT_CMAKE_DIR})
+configure_package_config_file(errtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/errtConfig.cmake
+  INSTALL_DESTINATION ${ERRT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/errtConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/errtConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/errtConfigVersion.cmake
+  errtDependencies.cmake
+  DESTINATION ${ERRT_CMAKE_DIR})

@@ -1,0 +1,7 @@
+#include "CliError.h"
+
+void errt::cli::require(bool condition, const std::string &message)
+{
+    if (!condition)
+        throw CliError(message);
+}

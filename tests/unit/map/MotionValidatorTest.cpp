@@ -1,0 +1,103 @@
+#include "TestMaps.h"
+
+#include <errt/Exception.h>
+#include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/VoxelMotionValidator.h>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <gtest/gtest.h>
+
+namespace ob = ompl::base;
+
+namespace
+{
+    struct Fixture
+    {
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<errt::VoxelMotionValidator> mv;
+
+        explicit Fixture(double radius)
+        {
+            auto tree = errt::test::makeTree(1.0);
+            errt::test::fillBox(*tree, {0, 0, 0}, {8, 8, 3}, false);
+            errt::test::setVoxel(*tree, 4, 4, 1, true);  // a pillar voxel [4,5] x [4,5] x [1,2]
+            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+            space->setBounds(0.0, 8.0);
+            space->setBounds(0.0, 8.0);
+            ob::RealVectorBounds b(3);
+            b.setLow(0.0);
+            b.setHigh(8.0);
+            b.setHigh(2, 3.0);
+            space->setBounds(b);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, tree, radius));
+            mv = std::make_shared<errt::VoxelMotionValidator>(si);
+            si->setMotionValidator(mv);
+            si->setup();
+        }
+
+        bool check(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+        {
+            ob::ScopedState<ob::RealVectorStateSpace> s1(si), s2(si);
+            for (int i = 0; i < 3; ++i)
+            {
+                s1[i] = a[i];
+                s2[i] = b[i];
+            }
+            return mv->checkMotion(s1.get(), s2.get());
+        }
+    };
+}  // namespace
+
+TEST(VoxelMotionValidator, MotionGrazingACorner)
+{
+    Fixture f(0.4);
+    // A horizontal diagonal motion in the plane z = 1.5 that passes the vertical edge (x=4, y=4) of the
+    // pillar voxel. The line x + y = 8 - c passes the edge at distance c / sqrt(2).
+    const double hit = 0.39 * std::sqrt(2.0), miss = 0.41 * std::sqrt(2.0);
+    EXPECT_FALSE(f.check({1.0, 7.0 - hit, 1.5}, {7.0 - hit, 1.0, 1.5}));
+    EXPECT_TRUE(f.check({1.0, 7.0 - miss, 1.5}, {7.0 - miss, 1.0, 1.5}));
+    // Over the top corner (4, 4, 2): a motion in the plane z = 2 + 0.39 clears nothing, + 0.41 clears.
+    EXPECT_FALSE(f.check({4.5, 0.6, 2.39}, {4.5, 7.4, 2.39}));
+    EXPECT_TRUE(f.check({4.5, 0.6, 2.41}, {4.5, 7.4, 2.41}));
+    EXPECT_EQ(f.mv->getValidMotionCount(), 2u);
+    EXPECT_EQ(f.mv->getInvalidMotionCount(), 2u);
+}
+
+TEST(VoxelMotionValidator, LastValidState)
+{
+    Fixture f(0.4);
+    ob::ScopedState<ob::RealVectorStateSpace> s1(f.si), s2(f.si), last(f.si);
+    s1[0] = 1.0;
+    s1[1] = 4.5;
+    s1[2] = 1.5;
+    s2[0] = 7.0;
+    s2[1] = 4.5;
+    s2[2] = 1.5;
+    std::pair<ob::State *, double> lastValid{last.get(), -1.0};
+    EXPECT_FALSE(f.mv->checkMotion(s1.get(), s2.get(), lastValid));
+    // The sphere touches the pillar face x = 4 when its centre reaches x = 3.6: fraction 2.6 / 6.
+    EXPECT_NEAR(lastValid.second, 2.6 / 6.0, 1e-5);
+    EXPECT_NEAR(last[0], 3.6, 1e-5);
+    EXPECT_LE(lastValid.second, 2.6 / 6.0);
+}
+
+TEST(VoxelMotionValidator, EndOutsideBoundsOrNaN)
+{
+    Fixture f(0.4);
+    EXPECT_FALSE(f.check({1.0, 1.0, 1.5}, {1.0, 1.0, 3.5}));
+    EXPECT_FALSE(f.check({1.0, 1.0, 1.5}, {1.0, std::nan(""), 1.5}));
+    EXPECT_TRUE(f.check({1.0, 1.0, 1.5}, {2.0, 2.0, 1.5}));
+}
+
+TEST(VoxelMotionValidator, NeedsAnOctoMapChecker)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    EXPECT_THROW(errt::VoxelMotionValidator mv(si), errt::Exception);
+}
