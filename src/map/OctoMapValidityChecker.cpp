@@ -11,7 +11,7 @@
 
 errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                      std::shared_ptr<const octomap::OcTree> tree, double robotRadius)
-  : ompl::base::StateValidityChecker(si), position_(*si->getStateSpace())
+    : ompl::base::StateValidityChecker(si), position_(*si->getStateSpace())
 {
     if (!(robotRadius > 0.0) || !std::isfinite(robotRadius))
         throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " +
@@ -24,7 +24,7 @@ errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInfo
 
 errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                      std::shared_ptr<const PlanningMap> map)
-  : ompl::base::StateValidityChecker(si), position_(*si->getStateSpace()), map_(std::move(map))
+    : ompl::base::StateValidityChecker(si), position_(*si->getStateSpace()), map_(std::move(map))
 {
     if (!map_)
         throw Exception("OctoMapValidityChecker: the planning map is null");
@@ -34,10 +34,9 @@ errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInfo
 errt::Bounds errt::OctoMapValidityChecker::spaceBounds() const
 {
     const auto &space = si_->getStateSpace();
-    const ompl::base::RealVectorBounds &b =
-        position_.kind() == StatePosition::Kind::SE3 ?
-            space->as<ompl::base::SE3StateSpace>()->getBounds() :
-            space->as<ompl::base::RealVectorStateSpace>()->getBounds();
+    const ompl::base::RealVectorBounds &b = position_.kind() == StatePosition::Kind::SE3
+                                                ? space->as<ompl::base::SE3StateSpace>()->getBounds()
+                                                : space->as<ompl::base::RealVectorStateSpace>()->getBounds();
     Bounds bounds;
     for (int i = 0; i < 3; ++i)
     {

@@ -58,7 +58,9 @@ namespace
             }
         }
         breaks[n++] = 1.0;
-        std::sort(breaks.begin(), breaks.begin() + n);
+        for (int i = 1; i < n; ++i)  // insertion sort of at most 8 values
+            for (int j = i; j > 0 && breaks[j - 1] > breaks[j]; --j)
+                std::swap(breaks[j - 1], breaks[j]);
         double best = std::numeric_limits<double>::infinity();
         for (int k = 0; k + 1 < n; ++k)
         {
@@ -149,11 +151,43 @@ namespace
         for (int q = 0; q < n; ++q)
             f[offset + q * stride] = out[q];
     }
+    /** Depth-first walk of an octree that calls leaf(a, b, occupied) for every leaf overlapping [fineLo, fineHi),
+     * with its clipped fine world-index range [a, b). */
+    template <typename Leaf>
+    struct OctreeWalker
+    {
+        const octomap::OcTree &tree;
+        const Eigen::Vector3i &fineLo, &fineHi;
+        int centerKey;
+        Leaf &leaf;
+        void operator()(const octomap::OcTreeNode *node, int span, const Eigen::Vector3i &keyMin) const
+        {
+            Eigen::Vector3i a, b;  // fine world-index range covered by the node, clipped, exclusive end
+            for (int i = 0; i < 3; ++i)
+            {
+                const int start = keyMin[i] - centerKey;
+                a[i] = std::max(start, fineLo[i]);
+                b[i] = std::min(start + span, fineHi[i]);
+                if (a[i] >= b[i])
+                    return;
+            }
+            if (!tree.nodeHasChildren(node))
+            {
+                leaf(a, b, tree.isNodeOccupied(node));
+                return;
+            }
+            const int half = span / 2;
+            for (unsigned c = 0; c < 8; ++c)
+                if (tree.nodeChildExists(node, c))
+                    (*this)(tree.getNodeChild(node, c), half,
+                            keyMin + Eigen::Vector3i((c & 1) ? half : 0, (c & 2) ? half : 0, (c & 4) ? half : 0));
+        }
+    };
 }  // namespace
 
 errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
                                const Options &options)
-  : tree_(std::move(tree)), bounds_(bounds)
+    : tree_(std::move(tree)), bounds_(bounds)
 {
     if (!tree_)
         throw Exception("PlanningMap: the octree is null");
@@ -164,17 +198,6 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
         std::ostringstream s;
         s << "PlanningMap: bounds must be finite with max > min on every axis, got min (" << bounds_.min.transpose()
           << ") max (" << bounds_.max.transpose() << ")";
-        throw Exception(s.str());
-    }
-    Eigen::Vector3d treeMin, treeMax;
-    tree_->getMetricMin(treeMin.x(), treeMin.y(), treeMin.z());
-    tree_->getMetricMax(treeMax.x(), treeMax.y(), treeMax.z());
-    if ((bounds_.min.array() >= treeMax.array()).any() || (bounds_.max.array() <= treeMin.array()).any())
-    {
-        std::ostringstream s;
-        s << "PlanningMap: bounds min (" << bounds_.min.transpose() << ") max (" << bounds_.max.transpose()
-          << ") do not overlap the map, which spans (" << treeMin.transpose() << ") to (" << treeMax.transpose()
-          << ")";
         throw Exception(s.str());
     }
     if (!std::isfinite(options.robotRadius) || options.robotRadius < 0.0)
@@ -225,6 +248,13 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
             }
 
     buildSnapshot();
+    if (count(VoxelState::Unknown) == states_.size())
+    {
+        std::ostringstream s;
+        s << "PlanningMap: bounds min (" << bounds_.min.transpose() << ") max (" << bounds_.max.transpose()
+          << ") hold no known voxel of the map";
+        throw Exception(s.str());
+    }
     buildClearanceFlags();
 }
 
@@ -232,93 +262,140 @@ void errt::PlanningMap::buildSnapshot()
 {
     const std::size_t n = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
     states_.assign(n, static_cast<std::uint8_t>(VoxelState::Unknown));
-    std::vector<std::uint32_t> freeCount(n, 0);
-    std::vector<std::uint8_t> occupied(n, 0);
-    const std::uint32_t children = static_cast<std::uint32_t>(poolFactor_) * poolFactor_ * poolFactor_;
+    const int f = poolFactor_;
+    const bool pooled = f > 1;
+    // Pooling: per coarse voxel, whether a fine voxel is occupied and how many fine voxels are free.
+    std::vector<std::uint32_t> freeCount(pooled ? n : 0, 0);
+    std::vector<std::uint8_t> occupied(pooled ? n : 0, 0);
+    const std::uint32_t children = static_cast<std::uint32_t>(f) * f * f;
 
     // Fine-voxel index range (world indices, voxel w covers [w, w + 1) * treeRes) covered by the grid.
-    const int f = poolFactor_;
     const Eigen::Vector3i fineLo = originIndex_ * f;
-    const Eigen::Vector3i fineHi = (originIndex_ + dims_) * f;  // exclusive
+    const Eigen::Vector3i fineHi = (originIndex_ + dims_) * f;       // exclusive
     const int centerKey = static_cast<int>(tree_->coordToKey(0.0));  // key of the voxel [0, res)
-    const unsigned maxDepth = tree_->getTreeDepth();
 
-    octomap::OcTreeKey minKey, maxKey;
-    for (int i = 0; i < 3; ++i)
+    auto applyLeaf = [&](const Eigen::Vector3i &a, const Eigen::Vector3i &b, bool occ)
     {
-        const long long lo = static_cast<long long>(fineLo[i]) + centerKey;
-        const long long hi = static_cast<long long>(fineHi[i]) - 1 + centerKey;
-        minKey[i] = static_cast<octomap::key_type>(std::clamp<long long>(lo, 0, 65535));
-        maxKey[i] = static_cast<octomap::key_type>(std::clamp<long long>(hi, 0, 65535));
-    }
-
-    for (auto it = tree_->begin_leafs_bbx(minKey, maxKey), end = tree_->end_leafs_bbx(); it != end; ++it)
-    {
-        const unsigned depth = it.getDepth();
-        const int span = 1 << (maxDepth - depth);  // fine voxels per axis covered by this leaf
-        const octomap::OcTreeKey key = it.getIndexKey();  // smallest key covered by the leaf
-        Eigen::Vector3i a, b;                              // fine world-index range, clipped, exclusive end
-        bool empty = false;
-        for (int i = 0; i < 3; ++i)
+        if (!pooled)
         {
-            const int start = static_cast<int>(key[i]) - centerKey;
-            a[i] = std::max(start, fineLo[i]);
-            b[i] = std::min(start + span, fineHi[i]);
-            empty |= a[i] >= b[i];
+            // Grid voxels are the octree's voxels: write the leaf's block row by row.
+            const std::uint8_t value = static_cast<std::uint8_t>(occ ? VoxelState::Occupied : VoxelState::Free);
+            const Eigen::Vector3i ga = a - originIndex_, gb = b - originIndex_;
+            for (int z = ga.z(); z < gb.z(); ++z)
+                for (int y = ga.y(); y < gb.y(); ++y)
+                {
+                    const std::size_t row = linearIndex(Eigen::Vector3i(ga.x(), y, z));
+                    std::fill_n(states_.begin() + static_cast<std::ptrdiff_t>(row), gb.x() - ga.x(), value);
+                }
+            return;
         }
-        if (empty)
-            continue;
-        const bool occ = tree_->isNodeOccupied(*it);
-        // Coarse cells touched, with the number of fine voxels of the leaf in each, per axis.
+        // Coarse voxels touched, with the number of the leaf's fine voxels in each.
         Eigen::Vector3i ca, cb;
         for (int i = 0; i < 3; ++i)
         {
             ca[i] = floorDiv(a[i], f) - originIndex_[i];
             cb[i] = floorDiv(b[i] - 1, f) - originIndex_[i];
         }
+        auto overlap = [&](int axis, int c)
+        {
+            const int lo = (c + originIndex_[axis]) * f;
+            return std::min(b[axis], lo + f) - std::max(a[axis], lo);
+        };
         for (int z = ca.z(); z <= cb.z(); ++z)
         {
-            const int z0 = std::max(a.z(), (z + originIndex_.z()) * f), z1 = std::min(b.z(), (z + 1 + originIndex_.z()) * f);
+            const int oz = overlap(2, z);
             for (int y = ca.y(); y <= cb.y(); ++y)
             {
-                const int y0 = std::max(a.y(), (y + originIndex_.y()) * f),
-                          y1 = std::min(b.y(), (y + 1 + originIndex_.y()) * f);
+                const int oyz = oz * overlap(1, y);
                 std::size_t idx = linearIndex(Eigen::Vector3i(ca.x(), y, z));
                 for (int x = ca.x(); x <= cb.x(); ++x, ++idx)
                 {
                     if (occ)
-                    {
                         occupied[idx] = 1;
-                        continue;
-                    }
-                    const int x0 = std::max(a.x(), (x + originIndex_.x()) * f),
-                              x1 = std::min(b.x(), (x + 1 + originIndex_.x()) * f);
-                    freeCount[idx] += static_cast<std::uint32_t>((x1 - x0) * (y1 - y0) * (z1 - z0));
+                    else
+                        freeCount[idx] += static_cast<std::uint32_t>(oyz * overlap(0, x));
                 }
             }
         }
-    }
-    for (std::size_t i = 0; i < n; ++i)
+    };
+    // Depth-first walk of the octree, skipping subtrees outside the grid; each leaf fills its block.
+    const OctreeWalker<decltype(applyLeaf)> walk{*tree_, fineLo, fineHi, centerKey, applyLeaf};
+    walk(tree_->getRoot(), 1 << tree_->getTreeDepth(), Eigen::Vector3i::Zero());
+    if (pooled)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (occupied[i])
+                states_[i] = static_cast<std::uint8_t>(VoxelState::Occupied);
+            else if (freeCount[i] >= children)
+                states_[i] = static_cast<std::uint8_t>(VoxelState::Free);
+        }
+}
+
+void errt::PlanningMap::dilateBlocked(std::vector<std::uint8_t> &mask) const
+{
+    // Separable 3 x 3 x 3 dilation; cells outside the grid count as set exactly when unknown space blocks.
+    const std::uint8_t outside = unknownIsObstacle_ ? 1 : 0;
+    const int nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+    const std::size_t rowLen = static_cast<std::size_t>(nx), sliceLen = rowLen * ny;
+    std::vector<std::uint8_t> tmp(mask.size());
+    // Along x, within each row.
+    for (std::size_t row = 0; row < mask.size(); row += rowLen)
     {
-        if (occupied[i])
-            states_[i] = static_cast<std::uint8_t>(VoxelState::Occupied);
-        else if (freeCount[i] >= children)
-            states_[i] = static_cast<std::uint8_t>(VoxelState::Free);
+        const std::uint8_t *m = mask.data() + row;
+        std::uint8_t *t = tmp.data() + row;
+        if (nx == 1)
+        {
+            t[0] = m[0] | outside;
+            continue;
+        }
+        t[0] = m[0] | m[1] | outside;
+        for (int x = 1; x + 1 < nx; ++x)
+            t[x] = m[x - 1] | m[x] | m[x + 1];
+        t[nx - 1] = m[nx - 2] | m[nx - 1] | outside;
     }
+    // Along y (rows of a slice) and z (whole slices): OR each contiguous run of `stride` cells with its
+    // neighbouring runs.
+    auto orRuns = [outside](const std::uint8_t *src, std::uint8_t *dst, std::size_t stride, int len)
+    {
+        for (int c = 0; c < len; ++c)
+        {
+            const std::uint8_t *m = src + static_cast<std::size_t>(c) * stride;
+            std::uint8_t *d = dst + static_cast<std::size_t>(c) * stride;
+            const std::uint8_t *lo = c > 0 ? m - stride : nullptr;
+            const std::uint8_t *hi = c + 1 < len ? m + stride : nullptr;
+            if (lo && hi)
+                for (std::size_t x = 0; x < stride; ++x)
+                    d[x] = lo[x] | m[x] | hi[x];
+            else if (lo || hi)
+            {
+                const std::uint8_t *o = lo ? lo : hi;
+                for (std::size_t x = 0; x < stride; ++x)
+                    d[x] = o[x] | m[x] | outside;
+            }
+            else
+                for (std::size_t x = 0; x < stride; ++x)
+                    d[x] = m[x] | outside;
+        }
+    };
+    for (int z = 0; z < nz; ++z)
+        orRuns(tmp.data() + z * sliceLen, mask.data() + z * sliceLen, rowLen, ny);
+    orRuns(mask.data(), tmp.data(), sliceLen, nz);
+    mask.swap(tmp);
 }
 
 void errt::PlanningMap::buildClearanceFlags()
 {
     const std::size_t n = states_.size();
     flags_.assign(n, 0);
+    std::vector<std::uint8_t> near(n);
+    const std::uint8_t unknownBlocked = unknownIsObstacle_ ? 1 : 0;
     for (std::size_t i = 0; i < n; ++i)
-        if (isBlockedState(static_cast<VoxelState>(states_[i])))
-            flags_[i] = kBlocked;
-
-    // Box-to-box distance (in voxels) from each cell to the nearest blocked cell equals the Euclidean distance
-    // between centres after dilating the blocked set by one voxel in every direction (26-neighbourhood):
-    // per axis, an offset of |d| voxels between boxes leaves a gap of max(|d| - 1, 0). Cells outside the grid
-    // are blocked exactly when unknown space is. A cell is safe when that distance is at least the radius.
+    {
+        const std::uint8_t st = states_[i];
+        near[i] = static_cast<std::uint8_t>((st == static_cast<std::uint8_t>(VoxelState::Occupied)) |
+                                            ((st == static_cast<std::uint8_t>(VoxelState::Unknown)) & unknownBlocked));
+        flags_[i] = near[i];  // kBlocked == 1
+    }
     if (robotRadius_ == 0.0)
     {
         for (std::size_t i = 0; i < n; ++i)
@@ -326,40 +403,29 @@ void errt::PlanningMap::buildClearanceFlags()
                 flags_[i] |= kSafe;
         return;
     }
-    const int X = dims_.x() + 2, Y = dims_.y() + 2, Z = dims_.z() + 2;  // padded by one cell
-    const std::size_t pn = static_cast<std::size_t>(X) * Y * Z;
-    auto pidx = [&](int x, int y, int z) { return static_cast<std::size_t>(x) + static_cast<std::size_t>(X) * (y + static_cast<std::size_t>(Y) * z); };
-    std::vector<std::uint8_t> seed(pn, unknownIsObstacle_ ? 1 : 0);
+    // The gap (box-to-box distance, in voxels) from a cell to the nearest blocked cell is the Euclidean
+    // distance between centres after dilating the blocked set by one voxel in every direction: per axis, an
+    // offset of |d| voxels between boxes leaves a gap of max(|d| - 1, 0). A cell is safe when its gap is at
+    // least the robot radius. Gaps are 0, 1, sqrt(2), ... voxels, so for a radius up to one voxel the safe
+    // cells are exactly those outside the dilated set.
+    dilateBlocked(near);
+    if (robotRadius_ <= resolution_)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+            flags_[i] |= static_cast<std::uint8_t>((near[i] ^ 1) << 1);  // kSafe == 2
+        return;
+    }
+    // Larger radii: squared Euclidean distance transform of the dilated set (Felzenszwalb and Huttenlocher),
+    // on a grid padded by one cell that stands for the outside.
+    const int X = dims_.x() + 2, Y = dims_.y() + 2, Z = dims_.z() + 2;
+    auto pidx = [&](int x, int y, int z)
+    { return static_cast<std::size_t>(x) + static_cast<std::size_t>(X) * (y + static_cast<std::size_t>(Y) * z); };
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> dist(static_cast<std::size_t>(X) * Y * Z, unknownIsObstacle_ ? 0.0 : inf);
     for (int z = 0; z < dims_.z(); ++z)
         for (int y = 0; y < dims_.y(); ++y)
             for (int x = 0; x < dims_.x(); ++x)
-                seed[pidx(x + 1, y + 1, z + 1)] = flags_[linearIndex(Eigen::Vector3i(x, y, z))] & kBlocked;
-    // Separable 3x3x3 dilation.
-    std::vector<std::uint8_t> tmp(pn, 0);
-    auto dilate = [&](std::vector<std::uint8_t> &src, std::vector<std::uint8_t> &dst, std::size_t stride, int len,
-                      int axis) {
-        for (int z = 0; z < Z; ++z)
-            for (int y = 0; y < Y; ++y)
-                for (int x = 0; x < X; ++x)
-                {
-                    const int c = axis == 0 ? x : (axis == 1 ? y : z);
-                    const std::size_t i = pidx(x, y, z);
-                    std::uint8_t v = src[i];
-                    if (c > 0)
-                        v |= src[i - stride];
-                    if (c + 1 < len)
-                        v |= src[i + stride];
-                    dst[i] = v;
-                }
-    };
-    dilate(seed, tmp, 1, X, 0);
-    dilate(tmp, seed, static_cast<std::size_t>(X), Y, 1);
-    dilate(seed, tmp, static_cast<std::size_t>(X) * Y, Z, 2);
-
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> dist(pn);
-    for (std::size_t i = 0; i < pn; ++i)
-        dist[i] = tmp[i] ? 0.0 : inf;
+                dist[pidx(x + 1, y + 1, z + 1)] = near[linearIndex(Eigen::Vector3i(x, y, z))] ? 0.0 : inf;
     const int longest = std::max({X, Y, Z});
     std::vector<double> line(longest), out(longest), zs(longest + 1);
     std::vector<int> v(longest);
@@ -455,7 +521,8 @@ bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vec
     const Eigen::Vector3d u0 = (a - origin_) * inverseResolution_;
     const Eigen::Vector3d u1 = (b - origin_) * inverseResolution_;
     bool hit = false;
-    auto visit = [&](const Eigen::Vector3i &c) {
+    auto visit = [&](const Eigen::Vector3i &c)
+    {
         if (isInside(c))
         {
             const std::uint8_t fl = flags_[linearIndex(c)];
@@ -590,12 +657,12 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
     Eigen::Vector3i cell = u0.array().floor().cast<int>();
     const Eigen::Vector3i first = cell;
     const Eigen::Vector3i last = u1.array().floor().cast<int>();
-    auto blocks = [&](const Eigen::Vector3i &v) {
+    auto blocks = [&](const Eigen::Vector3i &v)
+    {
         ++hit.cellsVisited;
         if (v == first || (v == last && !endVoxelBlocks))
             return false;
-        const VoxelState s =
-            isInside(v) ? static_cast<VoxelState>(states_[linearIndex(v)]) : VoxelState::Unknown;
+        const VoxelState s = isInside(v) ? static_cast<VoxelState>(states_[linearIndex(v)]) : VoxelState::Unknown;
         if (s == VoxelState::Occupied || (s == VoxelState::Unknown && unknownBlocks))
         {
             hit.blocked = true;

@@ -11,20 +11,21 @@ namespace
     {
         const auto *checker = dynamic_cast<const errt::OctoMapValidityChecker *>(si->getStateValidityChecker().get());
         if (checker == nullptr)
-            throw errt::Exception("VoxelMotionValidator: the state validity checker is not an OctoMapValidityChecker; "
-                                  "pass the planning map explicitly");
+            throw errt::Exception(
+                "VoxelMotionValidator: the state validity checker is not an OctoMapValidityChecker; "
+                "pass the planning map explicitly");
         return checker->getMap();
     }
 }  // namespace
 
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si)
-  : VoxelMotionValidator(si, mapOf(si))
+    : VoxelMotionValidator(si, mapOf(si))
 {
 }
 
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                  std::shared_ptr<const PlanningMap> map)
-  : ompl::base::MotionValidator(si), position_(*si->getStateSpace()), map_(std::move(map))
+    : ompl::base::MotionValidator(si), position_(*si->getStateSpace()), map_(std::move(map))
 {
     if (!map_)
         throw Exception("VoxelMotionValidator: the planning map is null");

@@ -11,10 +11,7 @@ namespace errt
         Eigen::Vector3d max{Eigen::Vector3d::Zero()};  ///< upper corner
 
         /** @brief True when every coordinate is finite and max > min on every axis. */
-        bool isValid() const
-        {
-            return min.allFinite() && max.allFinite() && (max.array() > min.array()).all();
-        }
+        bool isValid() const { return min.allFinite() && max.allFinite() && (max.array() > min.array()).all(); }
 
         /** @brief True when @p p lies in the closed box. */
         bool contains(const Eigen::Vector3d &p) const

@@ -28,8 +28,8 @@ namespace errt
     public:
         /**
          * @brief Snapshot @p tree over the bounds of @p si's state space at the octree's resolution.
-         * @throws errt::Exception for a null or empty tree, a radius that is not > 0, space bounds that do not
-         * overlap the map, or an unsupported state space.
+         * @throws errt::Exception for a null or empty tree, a radius that is not > 0, space bounds that hold no
+         * known voxel of the map, or an unsupported state space.
          */
         OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const octomap::OcTree> tree,
                                double robotRadius);

@@ -55,8 +55,8 @@ namespace errt
 
         /**
          * @brief Snapshot @p tree inside @p bounds.
-         * @throws errt::Exception for a null or empty tree, invalid bounds or bounds that do not overlap the
-         * tree's known voxels, a negative or non-finite radius, or a resolution that is not a positive integer
+         * @throws errt::Exception for a null or empty tree, invalid bounds or bounds that hold no known voxel of
+         * the tree, a negative or non-finite radius, or a resolution that is not a positive integer
          * multiple of the octree's.
          */
         PlanningMap(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Options &options);
@@ -182,13 +182,13 @@ namespace errt
          * radius @p radius around @p axis (horizontal distance) with z in [zMin, zMax].
          */
         template <typename F>
-        void forEachUnknownInCylinder(const Eigen::Vector3d &axis, double radius, double zMin, double zMax,
-                                      F &&f) const
+        void forEachUnknownInCylinder(const Eigen::Vector3d &axis, double radius, double zMin, double zMax, F &&f) const
         {
             const double r2 = radius * radius;
             forEachUnknownInBox(Eigen::Vector3d(axis.x() - radius, axis.y() - radius, zMin),
                                 Eigen::Vector3d(axis.x() + radius, axis.y() + radius, zMax),
-                                [&](const Eigen::Vector3i &v) {
+                                [&](const Eigen::Vector3i &v)
+                                {
                                     const Eigen::Vector3d c = centerOf(v);
                                     const double dx = c.x() - axis.x(), dy = c.y() - axis.y();
                                     if (dx * dx + dy * dy <= r2)
@@ -207,6 +207,7 @@ namespace errt
                          Eigen::Vector3i &b) const;
         void buildSnapshot();
         void buildClearanceFlags();
+        void dilateBlocked(std::vector<std::uint8_t> &mask) const;
         bool sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const;
         bool segmentHitsNeighbours(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                    const Eigen::Vector3i &cell) const;

@@ -11,9 +11,9 @@ namespace errt
     /** @brief Result of PlanningMap::castRay(). */
     struct RayHit
     {
-        bool blocked{false};                                 ///< a blocking voxel lies on the segment
+        bool blocked{false};                                   ///< a blocking voxel lies on the segment
         Eigen::Vector3i voxel{Eigen::Vector3i::Constant(-1)};  ///< first blocking voxel (valid when blocked)
-        VoxelState state{VoxelState::Unknown};               ///< state of that voxel
-        std::size_t cellsVisited{0};                         ///< voxels traversed, side voxels of exact ties included
+        VoxelState state{VoxelState::Unknown};                 ///< state of that voxel
+        std::size_t cellsVisited{0};                           ///< voxels traversed, side voxels of exact ties included
     };
 }  // namespace errt

@@ -9,11 +9,11 @@
 #include <limits>
 #include <random>
 
+using Eigen::Vector3d;
+using Eigen::Vector3i;
 using errt::Bounds;
 using errt::PlanningMap;
 using errt::VoxelState;
-using Eigen::Vector3d;
-using Eigen::Vector3i;
 
 namespace
 {
@@ -146,7 +146,7 @@ TEST(PlanningMap, PoolingRules)
     errt::test::fillBox(*tree, {2, 0, 0}, {4, 2, 2}, false);  // coarse (1,0,0): free + one occupied -> occupied
     errt::test::setVoxel(*tree, 3, 1, 1, true);
     errt::test::fillBox(*tree, {4, 0, 0}, {6, 2, 1}, false);  // coarse (2,0,0): half free, half unknown -> unknown
-    errt::test::setVoxel(*tree, 6, 0, 0, true);                 // coarse (3,0,0): one occupied, rest unknown -> occupied
+    errt::test::setVoxel(*tree, 6, 0, 0, true);               // coarse (3,0,0): one occupied, rest unknown -> occupied
     PlanningMap map(tree, box({0, 0, 0}, {5, 1, 1}), opts(0.1, 1.0));
     EXPECT_DOUBLE_EQ(map.resolution(), 1.0);
     EXPECT_EQ(map.state({0, 0, 0}), VoxelState::Free);
@@ -330,7 +330,9 @@ TEST(PlanningMap, SegmentAgreesWithBruteForceOnRandomMaps)
         for (int k = 0; k < 300; ++k)
         {
             const Vector3d a(ux(rng), ux(rng), uz(rng));
-            const Vector3d b = (a + Vector3d(step(rng), step(rng), step(rng))).cwiseMax(Vector3d::Zero()).cwiseMin(Vector3d(10, 10, 5));
+            const Vector3d b = (a + Vector3d(step(rng), step(rng), step(rng)))
+                                   .cwiseMax(Vector3d::Zero())
+                                   .cwiseMin(Vector3d(10, 10, 5));
             double ref = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0; i < map.voxelCount(); ++i)
             {
