@@ -21,7 +21,7 @@ namespace
 
     const errt::World &worldFor(int which)
     {
-        return which == 0 ? errt::bench::paperCave() : errt::bench::largeWorld();
+        return which == 0 ? errt::bench::paperCaveWorld() : errt::bench::largeWorld();
     }
 
     const char *nameFor(int which)

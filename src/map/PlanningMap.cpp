@@ -274,8 +274,7 @@ void errt::PlanningMap::buildSnapshot()
     const Eigen::Vector3i fineHi = (originIndex_ + dims_) * f;       // exclusive
     const int centerKey = static_cast<int>(tree_->coordToKey(0.0));  // key of the voxel [0, res)
 
-    auto applyLeaf = [&](const Eigen::Vector3i &a, const Eigen::Vector3i &b, bool occ)
-    {
+    auto applyLeaf = [&](const Eigen::Vector3i &a, const Eigen::Vector3i &b, bool occ) {
         if (!pooled)
         {
             // Grid voxels are the octree's voxels: write the leaf's block row by row.
@@ -296,8 +295,7 @@ void errt::PlanningMap::buildSnapshot()
             ca[i] = floorDiv(a[i], f) - originIndex_[i];
             cb[i] = floorDiv(b[i] - 1, f) - originIndex_[i];
         }
-        auto overlap = [&](int axis, int c)
-        {
+        auto overlap = [&](int axis, int c) {
             const int lo = (c + originIndex_[axis]) * f;
             return std::min(b[axis], lo + f) - std::max(a[axis], lo);
         };
@@ -355,8 +353,7 @@ void errt::PlanningMap::dilateBlocked(std::vector<std::uint8_t> &mask) const
     }
     // Along y (rows of a slice) and z (whole slices): OR each contiguous run of `stride` cells with its
     // neighbouring runs.
-    auto orRuns = [outside](const std::uint8_t *src, std::uint8_t *dst, std::size_t stride, int len)
-    {
+    auto orRuns = [outside](const std::uint8_t *src, std::uint8_t *dst, std::size_t stride, int len) {
         for (int c = 0; c < len; ++c)
         {
             const std::uint8_t *m = src + static_cast<std::size_t>(c) * stride;
@@ -418,8 +415,9 @@ void errt::PlanningMap::buildClearanceFlags()
     // Larger radii: squared Euclidean distance transform of the dilated set (Felzenszwalb and Huttenlocher),
     // on a grid padded by one cell that stands for the outside.
     const int X = dims_.x() + 2, Y = dims_.y() + 2, Z = dims_.z() + 2;
-    auto pidx = [&](int x, int y, int z)
-    { return static_cast<std::size_t>(x) + static_cast<std::size_t>(X) * (y + static_cast<std::size_t>(Y) * z); };
+    auto pidx = [&](int x, int y, int z) {
+        return static_cast<std::size_t>(x) + static_cast<std::size_t>(X) * (y + static_cast<std::size_t>(Y) * z);
+    };
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> dist(static_cast<std::size_t>(X) * Y * Z, unknownIsObstacle_ ? 0.0 : inf);
     for (int z = 0; z < dims_.z(); ++z)
@@ -511,6 +509,117 @@ bool errt::PlanningMap::segmentHitsNeighbours(const Eigen::Vector3d &a, const Ei
     return false;
 }
 
+template <typename Visit>
+bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const
+{
+    // Amanatides-Woo traversal in grid units. The linear index is kept incrementally; `inside` says whether
+    // the voxel is in the grid (idx is meaningful only then).
+    int c[3] = {static_cast<int>(std::floor(u0.x())), static_cast<int>(std::floor(u0.y())),
+                static_cast<int>(std::floor(u0.z()))};
+    const int last[3] = {static_cast<int>(std::floor(u1.x())), static_cast<int>(std::floor(u1.y())),
+                         static_cast<int>(std::floor(u1.z()))};
+    const long long stride[3] = {1, dims_.x(), static_cast<long long>(dims_.x()) * dims_.y()};
+    auto insideCell = [&](const int *v) {
+        return v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[0] < dims_.x() && v[1] < dims_.y() && v[2] < dims_.z();
+    };
+    auto linear = [&](const int *v) { return static_cast<std::size_t>(v[0] + stride[1] * v[1] + stride[2] * v[2]); };
+    // A grid is a box: when both ends are inside, every voxel of the segment is (side voxels of ties too), and
+    // the linear index can be carried along.
+    const bool allInside = insideCell(c) && insideCell(last);
+    std::size_t idx = allInside ? linear(c) : 0;
+    auto call = [&](const int *v) {
+        if (allInside)
+            return visit(Eigen::Vector3i(v[0], v[1], v[2]), true, linear(v));
+        const bool in = insideCell(v);
+        return visit(Eigen::Vector3i(v[0], v[1], v[2]), in, in ? linear(v) : std::size_t{0});
+    };
+    auto callCurrent = [&]() {
+        if (allInside)
+            return visit(Eigen::Vector3i(c[0], c[1], c[2]), true, idx);
+        return call(c);
+    };
+    if (call(c))
+        return true;
+    if (c[0] == last[0] && c[1] == last[1] && c[2] == last[2])
+        return false;
+    int step[3];
+    double tMax[3], tDelta[3];
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+    {
+        const double d = u1[i] - u0[i];
+        if (d > 0)
+        {
+            step[i] = 1;
+            tDelta[i] = 1.0 / d;
+            tMax[i] = (c[i] + 1 - u0[i]) / d;
+        }
+        else if (d < 0)
+        {
+            step[i] = -1;
+            tDelta[i] = -1.0 / d;
+            tMax[i] = (c[i] - u0[i]) / d;
+        }
+        else
+        {
+            step[i] = 0;
+            tDelta[i] = tMax[i] = inf;
+        }
+    }
+    // Steps needed without ties: the traversal ends after at most this many voxels.
+    int remaining = std::abs(last[0] - c[0]) + std::abs(last[1] - c[1]) + std::abs(last[2] - c[2]);
+    while (remaining > 0)
+    {
+        int axis = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+        const double t = tMax[axis];
+        if (t > 1.0)
+            break;
+        const int tied = (tMax[0] == t) + (tMax[1] == t) + (tMax[2] == t);
+        if (tied == 1)
+        {
+            c[axis] += step[axis];
+            idx += static_cast<std::size_t>(step[axis] * stride[axis]);
+            tMax[axis] += tDelta[axis];
+            --remaining;
+        }
+        else
+        {
+            // The segment passes exactly through an edge or corner: visit the voxels sharing it, then step
+            // every tied axis.
+            int next[3] = {c[0], c[1], c[2]};
+            for (int i = 0; i < 3; ++i)
+                if (tMax[i] == t)
+                {
+                    next[i] += step[i];
+                    tMax[i] += tDelta[i];
+                }
+            for (int i = 0; i < 3; ++i)
+            {
+                if (next[i] == c[i])
+                    continue;
+                int side[3] = {c[0], c[1], c[2]};
+                side[i] = next[i];
+                if (call(side))
+                    return true;
+                if (tied == 3)
+                {
+                    int other[3] = {next[0], next[1], next[2]};
+                    other[i] = c[i];
+                    if (call(other))
+                        return true;
+                }
+            }
+            for (int i = 0; i < 3; ++i)
+                c[i] = next[i];
+            idx = allInside ? linear(c) : 0;
+            remaining -= tied;
+        }
+        if (callCurrent())
+            return true;
+    }
+    return false;
+}
+
 bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
 {
     if (!a.allFinite() || !b.allFinite())
@@ -518,84 +627,20 @@ bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vec
     // Every point of the segment lies in a voxel visited by the traversal (ties visit the side voxels too).
     // A blocked box closer than the radius to the segment is closer than the radius to some visited voxel,
     // which is then not safe and has that box among its neighbours.
-    const Eigen::Vector3d u0 = (a - origin_) * inverseResolution_;
-    const Eigen::Vector3d u1 = (b - origin_) * inverseResolution_;
-    bool hit = false;
-    auto visit = [&](const Eigen::Vector3i &c)
-    {
-        if (isInside(c))
-        {
-            const std::uint8_t fl = flags_[linearIndex(c)];
-            if (fl & kSafe)
-                return false;
-            if (fl & kBlocked)
-                return hit = true;
-        }
-        else if (unknownIsObstacle_)
-            return hit = true;
-        return hit = segmentHitsNeighbours(a, b, c);
-    };
-    Eigen::Vector3i cell = u0.array().floor().cast<int>();
-    const Eigen::Vector3i last = u1.array().floor().cast<int>();
-    if (visit(cell))
-        return false;
-    const Eigen::Vector3d d = u1 - u0;
-    Eigen::Vector3i step;
-    Eigen::Vector3d tMax, tDelta;
-    for (int i = 0; i < 3; ++i)
-    {
-        if (d[i] > 0)
-        {
-            step[i] = 1;
-            tDelta[i] = 1.0 / d[i];
-            tMax[i] = (cell[i] + 1 - u0[i]) / d[i];
-        }
-        else if (d[i] < 0)
-        {
-            step[i] = -1;
-            tDelta[i] = -1.0 / d[i];
-            tMax[i] = (cell[i] - u0[i]) / d[i];
-        }
-        else
-        {
-            step[i] = 0;
-            tDelta[i] = tMax[i] = std::numeric_limits<double>::infinity();
-        }
-    }
-    while (cell != last)
-    {
-        const double t = tMax.minCoeff();
-        if (t > 1.0)
-            break;
-        // Step every axis whose boundary is crossed at t; with ties, visit the side voxels as well.
-        Eigen::Vector3i next = cell;
-        int tied = 0;
-        for (int i = 0; i < 3; ++i)
-            if (tMax[i] == t)
-            {
-                next[i] += step[i];
-                tMax[i] += tDelta[i];
-                ++tied;
-            }
-        if (tied > 1)
-        {
-            for (int i = 0; i < 3; ++i)
-                if (next[i] != cell[i])
-                {
-                    Eigen::Vector3i side = cell;
-                    side[i] = next[i];
-                    if (visit(side))
-                        return false;
-                    Eigen::Vector3i other = next;
-                    other[i] = cell[i];
-                    if (tied == 3 && visit(other))
-                        return false;
-                }
-        }
-        cell = next;
-        if (visit(cell))
-            return false;
-    }
+    const bool hit = traverse((a - origin_) * inverseResolution_, (b - origin_) * inverseResolution_,
+                              [&](const Eigen::Vector3i &c, bool inside, std::size_t idx) {
+                                  if (inside)
+                                  {
+                                      const std::uint8_t fl = flags_[idx];
+                                      if (fl & kSafe)
+                                          return false;
+                                      if (fl & kBlocked)
+                                          return true;
+                                  }
+                                  else if (unknownIsObstacle_)
+                                      return true;
+                                  return segmentHitsNeighbours(a, b, c);
+                              });
     return !hit;
 }
 
@@ -654,83 +699,24 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
     }
     const Eigen::Vector3d u0 = (from - origin_) * inverseResolution_;
     const Eigen::Vector3d u1 = (to - origin_) * inverseResolution_;
-    Eigen::Vector3i cell = u0.array().floor().cast<int>();
-    const Eigen::Vector3i first = cell;
+    const Eigen::Vector3i first = u0.array().floor().cast<int>();
     const Eigen::Vector3i last = u1.array().floor().cast<int>();
-    auto blocks = [&](const Eigen::Vector3i &v)
-    {
+    const std::uint8_t unknown = static_cast<std::uint8_t>(VoxelState::Unknown);
+    const std::uint8_t occupied = static_cast<std::uint8_t>(VoxelState::Occupied);
+    traverse(u0, u1, [&](const Eigen::Vector3i &v, bool inside, std::size_t idx) {
         ++hit.cellsVisited;
-        if (v == first || (v == last && !endVoxelBlocks))
-            return false;
-        const VoxelState s = isInside(v) ? static_cast<VoxelState>(states_[linearIndex(v)]) : VoxelState::Unknown;
-        if (s == VoxelState::Occupied || (s == VoxelState::Unknown && unknownBlocks))
+        const std::uint8_t st = inside ? states_[idx] : unknown;
+        if (st == occupied || (st == unknown && unknownBlocks))
         {
+            if (v == first || (v == last && !endVoxelBlocks))
+                return false;
             hit.blocked = true;
             hit.voxel = v;
-            hit.state = s;
+            hit.state = static_cast<VoxelState>(st);
             return true;
         }
         return false;
-    };
-    ++hit.cellsVisited;
-    if (cell == last)
-        return hit;
-    const Eigen::Vector3d d = u1 - u0;
-    Eigen::Vector3i step;
-    Eigen::Vector3d tMax, tDelta;
-    for (int i = 0; i < 3; ++i)
-    {
-        if (d[i] > 0)
-        {
-            step[i] = 1;
-            tDelta[i] = 1.0 / d[i];
-            tMax[i] = (cell[i] + 1 - u0[i]) / d[i];
-        }
-        else if (d[i] < 0)
-        {
-            step[i] = -1;
-            tDelta[i] = -1.0 / d[i];
-            tMax[i] = (cell[i] - u0[i]) / d[i];
-        }
-        else
-        {
-            step[i] = 0;
-            tDelta[i] = tMax[i] = std::numeric_limits<double>::infinity();
-        }
-    }
-    while (cell != last)
-    {
-        const double t = tMax.minCoeff();
-        if (t > 1.0)
-            break;
-        Eigen::Vector3i next = cell;
-        int tied = 0;
-        for (int i = 0; i < 3; ++i)
-            if (tMax[i] == t)
-            {
-                next[i] += step[i];
-                tMax[i] += tDelta[i];
-                ++tied;
-            }
-        if (tied > 1)
-        {
-            for (int i = 0; i < 3; ++i)
-                if (next[i] != cell[i])
-                {
-                    Eigen::Vector3i side = cell;
-                    side[i] = next[i];
-                    if (blocks(side))
-                        return hit;
-                    Eigen::Vector3i other = next;
-                    other[i] = cell[i];
-                    if (tied == 3 && blocks(other))
-                        return hit;
-                }
-        }
-        cell = next;
-        if (blocks(cell))
-            return hit;
-    }
+    });
     return hit;
 }
 

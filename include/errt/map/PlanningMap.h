@@ -187,8 +187,7 @@ namespace errt
             const double r2 = radius * radius;
             forEachUnknownInBox(Eigen::Vector3d(axis.x() - radius, axis.y() - radius, zMin),
                                 Eigen::Vector3d(axis.x() + radius, axis.y() + radius, zMax),
-                                [&](const Eigen::Vector3i &v)
-                                {
+                                [&](const Eigen::Vector3i &v) {
                                     const Eigen::Vector3d c = centerOf(v);
                                     const double dx = c.x() - axis.x(), dy = c.y() - axis.y();
                                     if (dx * dx + dy * dy <= r2)
@@ -208,6 +207,10 @@ namespace errt
         void buildSnapshot();
         void buildClearanceFlags();
         void dilateBlocked(std::vector<std::uint8_t> &mask) const;
+        /** Visit the voxels of the segment u0 -> u1 (grid units) until visit(voxel, inside, linearIndex) returns
+         * true; returns whether it did. */
+        template <typename Visit>
+        bool traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const;
         bool sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const;
         bool segmentHitsNeighbours(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                    const Eigen::Vector3i &cell) const;
