@@ -1,0 +1,159 @@
+// `errt world generate cave` and `errt world info`: ground-truth worlds as OctoMap files.
+
+#include "CliError.h"
+#include "Commands.h"
+
+#include <errt/Exception.h>
+#include <errt/world/CaveGenerator.h>
+#include <errt/world/CaveOptions.h>
+#include <errt/world/World.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+    struct GenerateCaveArgs
+    {
+        std::string preset{"paper"};
+        std::uint64_t seed{1};
+        std::string out;
+        std::vector<double> size;
+        double resolution{0.0};
+        int rooms{0};
+        int nooks{0};
+        CLI::Option *resolutionOption{nullptr};
+        CLI::Option *roomsOption{nullptr};
+        CLI::Option *nooksOption{nullptr};
+    };
+
+    struct InfoArgs
+    {
+        std::string file;
+        bool json{false};
+    };
+
+    std::string point(const Eigen::Vector3d &p)
+    {
+        std::ostringstream ss;
+        ss << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+        return ss.str();
+    }
+
+    void generateCave(const GenerateCaveArgs &args)
+    {
+        errt::CaveOptions options = args.preset == "large" ? errt::CaveOptions::largeBenchmark(args.seed)
+                                                           : errt::CaveOptions::paperCave(args.seed);
+        if (!args.size.empty())
+            options.size = Eigen::Vector3d(args.size[0], args.size[1], args.size[2]);
+        if (args.resolutionOption->count() > 0)
+            options.resolution = args.resolution;
+        if (args.roomsOption->count() > 0)
+            options.rooms = args.rooms;
+        if (args.nooksOption->count() > 0)
+            options.nooks = args.nooks;
+        try
+        {
+            const errt::CaveGenerator generator(options);
+            const errt::World world = generator.generate();
+            world.save(args.out);
+            const errt::VoxelCounts &c = world.counts();
+            std::cout << "wrote " << args.out << ": " << world.description() << "; " << world.dims().x() << " x "
+                      << world.dims().y() << " x " << world.dims().z() << " voxels, " << c.free << " free, "
+                      << c.occupied << " occupied; start " << point(*world.start()) << std::endl;
+        }
+        catch (const errt::Exception &e)
+        {
+            throw errt::cli::CliError(e.what());
+        }
+    }
+
+    void info(const InfoArgs &args)
+    {
+        std::optional<errt::World> loaded;
+        try
+        {
+            loaded.emplace(errt::World::load(args.file));
+        }
+        catch (const errt::Exception &e)
+        {
+            throw errt::cli::CliError(e.what());
+        }
+        const errt::World &world = *loaded;
+        // Report the file as it is: voxels unknown in it are counted as unknown (the world treats them as solid).
+        const errt::VoxelCounts &c = world.counts();
+        const std::uint64_t unknown = world.filledUnknownVoxels();
+        const std::uint64_t occupied = c.occupied - unknown;
+        const errt::Bounds &b = world.bounds();
+        const Eigen::Vector3d size = b.size();
+        if (args.json)
+        {
+            nlohmann::json j;
+            j["file"] = args.file;
+            j["description"] = world.description();
+            j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+            j["size"] = {size.x(), size.y(), size.z()};
+            j["dims"] = {world.dims().x(), world.dims().y(), world.dims().z()};
+            j["resolution"] = world.resolution();
+            j["voxels"] = {{"total", c.total()}, {"free", c.free}, {"occupied", occupied}, {"unknown", unknown}};
+            if (world.start())
+                j["start"] = {world.start()->x(), world.start()->y(), world.start()->z()};
+            else
+                j["start"] = nullptr;
+            std::cout << j.dump(2) << std::endl;
+            return;
+        }
+        std::cout << "file:        " << args.file << "\n";
+        if (!world.description().empty())
+            std::cout << "description: " << world.description() << "\n";
+        std::cout << "bounds:      [" << b.min.x() << ", " << b.max.x() << "] x [" << b.min.y() << ", " << b.max.y()
+                  << "] x [" << b.min.z() << ", " << b.max.z() << "] m\n";
+        std::cout << "size:        " << size.x() << " x " << size.y() << " x " << size.z() << " m, " << world.dims().x()
+                  << " x " << world.dims().y() << " x " << world.dims().z() << " voxels\n";
+        std::cout << "resolution:  " << world.resolution() << " m\n";
+        std::cout << "voxels:      " << c.total() << " in bounds: " << c.free << " free, " << occupied << " occupied, "
+                  << unknown << " unknown" << (unknown > 0 ? " (treated as solid)" : "") << "\n";
+        std::cout << "start:       " << (world.start() ? point(*world.start()) : std::string("not recorded"))
+                  << std::endl;
+    }
+}  // namespace
+
+void errt::cli::registerWorldCommand(CLI::App &app)
+{
+    CLI::App *world = app.add_subcommand("world", "Generate and inspect ground-truth worlds (OctoMap .bt/.ot files)");
+    world->require_subcommand(1);
+
+    CLI::App *generate = world->add_subcommand("generate", "Generate a ground-truth world");
+    generate->require_subcommand(1);
+    auto caveArgs = std::make_shared<GenerateCaveArgs>();
+    CLI::App *cave = generate->add_subcommand(
+        "cave",
+        "Procedural cave like the paper's evaluation environment: rooms, a larger void, narrow passages "
+        "and hard-to-see nooks, all free space connected to the start (see docs/worlds.md)");
+    cave->add_option("--seed", caveArgs->seed, "Random seed; the same seed gives the same file")->capture_default_str();
+    cave->add_option("--out", caveArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")->required();
+    cave->add_option("--preset", caveArgs->preset,
+                     "paper: 27 x 27 x 4 m at 1 m (the paper's cave); large: 100 x 100 x 20 m at 0.5 m")
+        ->check(CLI::IsMember({"paper", "large"}))
+        ->capture_default_str();
+    cave->add_option("--size", caveArgs->size, "World box X Y Z in metres (multiples of the resolution)")->expected(3);
+    caveArgs->resolutionOption = cave->add_option("--resolution", caveArgs->resolution, "Voxel edge in metres");
+    caveArgs->roomsOption = cave->add_option("--rooms", caveArgs->rooms, "Number of rooms (default: the preset's)");
+    caveArgs->nooksOption = cave->add_option("--nooks", caveArgs->nooks, "Number of nooks (default: the preset's)");
+    cave->callback([caveArgs] { generateCave(*caveArgs); });
+
+    auto infoArgs = std::make_shared<InfoArgs>();
+    CLI::App *infoCmd = world->add_subcommand(
+        "info", "Print a world file's bounds, resolution, voxel counts (free/occupied/unknown) and start");
+    infoCmd->add_option("file", infoArgs->file, "World file (.bt or .ot)")->required();
+    infoCmd->add_flag("--json", infoArgs->json, "Print machine-readable JSON");
+    infoCmd->callback([infoArgs] { info(*infoArgs); });
+}
