@@ -22,7 +22,7 @@ namespace errt::test
     {
         const double r = tree.getResolution();
         const octomap::OcTreeKey key = tree.coordToKey((x + 0.5) * r, (y + 0.5) * r, (z + 0.5) * r);
-        tree.updateNode(key, occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog());
+        tree.setNodeValue(key, occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog());
     }
 
     /** Fill the voxel box [lo, hi) (voxel indices) with one state. */
