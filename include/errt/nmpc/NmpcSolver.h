@@ -1,0 +1,84 @@
+#pragma once
+
+#include <errt/nmpc/DynamicsModel.h>
+#include <errt/nmpc/NmpcOptions.h>
+#include <errt/nmpc/NmpcSummary.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace errt
+{
+    /** @cond IGNORE */
+    OMPL_CLASS_FORWARD(NmpcSolver);
+    /** @endcond */
+
+    /**
+     * @brief Solves the paper's NMPC problem (eq. 9) along a path and reports the actuation cost J_a (eq. 10).
+     *
+     * For a path (positions at the sampling-time spacing) and a measured state x_hat, it minimises
+     * @code
+     *   J_nmpc = sum_{j=0}^{n_p-1} |r_j - x_j|^2_{Q_x} + |u_ref - u_j|^2_{Q_u} + |u_j - u_{j-1}|^2_{Q_du}
+     *   s.t.  x_{j+1} = zeta(x_j, u_j, Ts),  u_min <= u_j <= u_max,  x_0 = x_hat,  u_{-1} = u_prev
+     * @endcode
+     * where r_j = DynamicsModel::referenceState(path point j) for the first n_p points of the path (the last
+     * point repeated when the path is shorter). x_j is the predicted state at time j Ts, and u_j acts over
+     * [j Ts, (j+1) Ts]. The problem is solved with Ipopt in multiple-shooting form (inputs and states are
+     * variables, the dynamics are sparse equality constraints) with exact first and second derivatives.
+     *
+     * One solver owns one Ipopt application, initialised once and reused for every solve; solves with the same
+     * horizon reuse Ipopt's internal structures. A solve can start from a supplied guess of the inputs (warm
+     * start). Numerical trouble never throws: it is reported by NmpcSummary::status, and the summary's costs
+     * stay defined. Invalid input (empty or non-finite path or state, wrong dimensions) throws errt::Exception.
+     *
+     * Thread safety: a solver must not be used from two threads at once. Separate solvers may be used from
+     * separate threads, but their Ipopt solves run one at a time: Debian's MUMPS 5.5 keeps global state and
+     * aborts the process when two factorizations run concurrently, so every call into Ipopt holds one
+     * process-wide lock (docs/nmpc.md).
+     */
+    class NmpcSolver
+    {
+    public:
+        /** @brief A solver for @p model with @p options; throws errt::Exception if the options are invalid. */
+        explicit NmpcSolver(std::shared_ptr<const DynamicsModel> model, const NmpcOptions &options = NmpcOptions());
+        /** @brief Releases the Ipopt application (under the process-wide MUMPS lock, see docs/nmpc.md). */
+        ~NmpcSolver();
+
+        /** @brief Not copyable: a solver owns its Ipopt application. */
+        NmpcSolver(const NmpcSolver &) = delete;
+        /** @brief Not copyable: a solver owns its Ipopt application. */
+        NmpcSolver &operator=(const NmpcSolver &) = delete;
+
+        /** @brief The model. */
+        const std::shared_ptr<const DynamicsModel> &getModel() const;
+
+        /** @brief The options. */
+        const NmpcOptions &getOptions() const;
+
+        /** @brief Replace the options (e.g. a new horizon); throws errt::Exception if they are invalid. */
+        void setOptions(const NmpcOptions &options);
+
+        /**
+         * @brief Solve along @p path from the measured state @p x0; the start is the previous solution if
+         *        NmpcOptions::initialGuess says so, else u_j = u_ref.
+         */
+        NmpcSummary solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0);
+
+        /**
+         * @brief Solve along @p path from @p x0, starting from the inputs @p initialInputs (warm start). A guess
+         *        shorter than n_p is extended with its last input, a longer one is cut; it is projected onto the
+         *        input bounds. The states are simulated from @p x0 with the guess.
+         */
+        NmpcSummary solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0,
+                          const std::vector<Eigen::VectorXd> &initialInputs);
+
+        /** @brief Forget the previous solution (used by NmpcOptions::InitialGuess::Previous). */
+        void clearWarmStart();
+
+    private:
+        class Impl;
+        std::unique_ptr<Impl> impl_;
+    };
+}  // namespace errt

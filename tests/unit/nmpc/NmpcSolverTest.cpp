@@ -1,0 +1,418 @@
+#include "NmpcTestPaths.h"
+
+#include <errt/Exception.h>
+#include <errt/nmpc/NmpcSolver.h>
+#include <errt/nmpc/UavModel.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <thread>
+
+using errt::test::cruiseState;
+using errt::test::linePath;
+using errt::test::turnPath;
+
+namespace
+{
+    std::shared_ptr<errt::UavModel> uav()
+    {
+        return std::make_shared<errt::UavModel>();
+    }
+
+    void expectWithinBounds(const errt::NmpcSummary &s, const errt::NmpcOptions &o)
+    {
+        for (std::size_t j = 0; j < s.inputs.size(); ++j)
+            for (int i = 0; i < 3; ++i)
+            {
+                EXPECT_GE(s.inputs[j][i], o.inputLowerBounds[i]) << "input " << j << "[" << i << "]";
+                EXPECT_LE(s.inputs[j][i], o.inputUpperBounds[i]) << "input " << j << "[" << i << "]";
+            }
+    }
+
+    /** A ground vehicle in the plane: state [x, y, z, v, heading], input [acceleration, yaw rate]. */
+    class RoverModel : public errt::DynamicsModel
+    {
+    public:
+        std::string getName() const override { return "rover"; }
+        unsigned int getStateDimension() const override { return 5; }
+        unsigned int getInputDimension() const override { return 2; }
+        void step(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::Ref<const Eigen::VectorXd> &u, double ts,
+                  Eigen::Ref<Eigen::VectorXd> next) const override
+        {
+            next = x;
+            next[0] += ts * x[3] * std::cos(x[4]);
+            next[1] += ts * x[3] * std::sin(x[4]);
+            next[3] += ts * u[0];
+            next[4] += ts * u[1];
+        }
+        void stepJacobian(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::Ref<const Eigen::VectorXd> &,
+                          double ts, Eigen::Ref<Eigen::MatrixXd> jac) const override
+        {
+            jac.setZero();
+            jac.leftCols(5).setIdentity();
+            jac(0, 3) = ts * std::cos(x[4]);
+            jac(0, 4) = -ts * x[3] * std::sin(x[4]);
+            jac(1, 3) = ts * std::sin(x[4]);
+            jac(1, 4) = ts * x[3] * std::cos(x[4]);
+            jac(3, 5) = ts;
+            jac(4, 6) = ts;
+        }
+    };
+}  // namespace
+
+TEST(NmpcSolver, HoverAtTheCurrentPositionCostsNothing)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::Vector3d p(1.0, 2.0, 1.5);
+    const errt::NmpcSummary s = solver.solve({p}, uav()->restState(p));
+    EXPECT_EQ(s.status, errt::NmpcSummary::Status::Success) << s.briefReport();
+    EXPECT_LT(s.actuationCost, 1e-8);
+    EXPECT_LT(s.cost, 1e-8);
+    ASSERT_EQ(s.inputs.size(), 50u);
+    ASSERT_EQ(s.states.size(), 51u);
+    for (const Eigen::VectorXd &u : s.inputs)
+        EXPECT_LT((u - errt::NmpcOptions().inputReference).norm(), 1e-5);
+    for (const Eigen::VectorXd &x : s.states)
+        EXPECT_LT((x.head<3>() - p).norm(), 1e-6);
+}
+
+TEST(NmpcSolver, StraightAtDesignSpeedIsCheaperThanATurnOrTwiceTheSpeed)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const Eigen::VectorXd x0 = cruiseState(start, 1.5);  // 0.75 m / 0.5 s
+    const double straight = solver.solve(linePath(start, Eigen::Vector3d::UnitX(), 0.75, 60), x0).actuationCost;
+    const double turn = solver.solve(turnPath(start, 0.75, 20, 60), x0).actuationCost;
+    const double fast = solver.solve(linePath(start, Eigen::Vector3d::UnitX(), 1.5, 60), x0).actuationCost;
+    EXPECT_LT(straight, turn);
+    EXPECT_LT(straight, fast);
+    EXPECT_GE(straight, 0.0);
+}
+
+TEST(NmpcSolver, InputBoundsAreNeverViolated)
+{
+    errt::NmpcOptions options;
+    errt::NmpcSolver solver(uav(), options);
+    const Eigen::Vector3d start(0, 0, 1.5);
+    // Four times the design speed: the pitch reference saturates.
+    const errt::NmpcSummary fast =
+        solver.solve(linePath(start, Eigen::Vector3d::UnitX(), 3.0, 50), uav()->restState(start));
+    expectWithinBounds(fast, options);
+    bool saturated = false;
+    for (const Eigen::VectorXd &u : fast.inputs)
+        saturated |= (u - options.inputUpperBounds).cwiseAbs().minCoeff() < 1e-3 ||
+                     (u - options.inputLowerBounds).cwiseAbs().minCoeff() < 1e-3;
+    EXPECT_TRUE(saturated) << "the test path should drive an input to its bound";
+    const errt::NmpcSummary up =
+        solver.solve(linePath(start, Eigen::Vector3d::UnitZ(), 2.0, 50), uav()->restState(start));
+    expectWithinBounds(up, options);
+    // Not solvable within the iteration limit (falling faster than the minimum thrust allows); even the
+    // flagged result stays within the bounds.
+    options.maxIterations = 5;
+    solver.setOptions(options);
+    const errt::NmpcSummary down =
+        solver.solve(linePath(start, -Eigen::Vector3d::UnitZ(), 3.0, 50), uav()->restState(start));
+    EXPECT_FALSE(down.succeeded());
+    expectWithinBounds(down, options);
+}
+
+TEST(NmpcSolver, PredictedPositionsTrackAFeasiblePath)
+{
+    // A gentle climbing turn at the design speed, starting in cruise: the predicted positions stay within 5 cm
+    // of their references, except at the very end of the horizon. Eq. 8 weighs no terminal state, and an input
+    // reaches the position only three steps later (input -> attitude -> velocity -> position), so the last
+    // inputs are set by the input terms alone and the last two positions drift (about 0.2 m).
+    errt::NmpcSolver solver(uav());
+    std::vector<Eigen::Vector3d> path;
+    for (int i = 0; i < 60; ++i)
+    {
+        const double a = 0.02 * i;  // heading, rad
+        path.emplace_back(0.75 / 0.02 * std::sin(a), 0.75 / 0.02 * (1 - std::cos(a)), 1.5 + 0.02 * i);
+    }
+    Eigen::VectorXd x0 = cruiseState(path[0], 1.5);
+    x0[5] = 0.04;  // climbing 0.02 m per 0.5 s
+    const errt::NmpcSummary s = solver.solve(path, x0);
+    ASSERT_TRUE(s.succeeded()) << s.briefReport();
+    double worst = 0.0;
+    for (unsigned int j = 0; j + 2 < 50; ++j)
+        worst = std::max(worst, (s.states[j].head<3>() - path[j]).norm());
+    EXPECT_LT(worst, 0.05);
+    EXPECT_LT((s.states[49].head<3>() - path[49]).norm(), 0.3);
+}
+
+TEST(NmpcSolver, ShortPathsRepeatTheirLastPoint)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::Vector3d start(0, 0, 1);
+    const auto path = linePath(start, Eigen::Vector3d::UnitX(), 0.75, 8);
+    std::vector<Eigen::Vector3d> padded = path;
+    padded.resize(50, path.back());
+    const errt::NmpcSummary a = solver.solve(path, uav()->restState(start));
+    const errt::NmpcSummary b = solver.solve(padded, uav()->restState(start));
+    EXPECT_NEAR(a.actuationCost, b.actuationCost, 1e-9 * (1 + a.actuationCost));
+    // and the vehicle comes to rest near the last point
+    EXPECT_LT((a.states.back().head<3>() - path.back()).norm(), 0.3);
+}
+
+TEST(NmpcSolver, ActuationCostIsEquationTen)
+{
+    errt::NmpcOptions options;
+    options.previousInput = Eigen::Vector3d(9.5, 0.05, -0.05);
+    errt::NmpcSolver solver(uav(), options);
+    const Eigen::Vector3d start(0, 0, 1);
+    const errt::NmpcSummary s = solver.solve(turnPath(start, 0.75, 10, 30), uav()->restState(start));
+    double ja = 0.0;
+    Eigen::VectorXd last = options.previousInput;
+    for (const Eigen::VectorXd &u : s.inputs)
+    {
+        ja += (options.inputReference - u).cwiseAbs2().dot(options.inputWeights) +
+              (u - last).cwiseAbs2().dot(options.inputRateWeights);
+        last = u;
+    }
+    EXPECT_NEAR(s.actuationCost, ja, 1e-9 * ja);
+    EXPECT_GT(s.cost, s.actuationCost);
+}
+
+TEST(NmpcSolver, WarmStartGivesTheSameAnswerInNoMoreIterations)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const auto path = turnPath(start, 0.75, 15, 45);
+    const Eigen::VectorXd x0 = uav()->restState(start);
+    const errt::NmpcSummary cold = solver.solve(path, x0);
+    const errt::NmpcSummary warm = solver.solve(path, x0, cold.inputs);
+    ASSERT_TRUE(cold.succeeded());
+    ASSERT_TRUE(warm.succeeded());
+    EXPECT_FALSE(cold.warmStarted);
+    EXPECT_TRUE(warm.warmStarted);
+    EXPECT_LE(warm.iterations, cold.iterations);
+    EXPECT_NEAR(warm.actuationCost, cold.actuationCost, 1e-5 * cold.actuationCost);
+    for (std::size_t j = 0; j < cold.inputs.size(); ++j)
+        EXPECT_LT((warm.inputs[j] - cold.inputs[j]).norm(), 1e-3);
+    // A short guess is extended with its last input.
+    const errt::NmpcSummary partial =
+        solver.solve(path, x0, std::vector<Eigen::VectorXd>(cold.inputs.begin(), cold.inputs.begin() + 10));
+    EXPECT_TRUE(partial.succeeded());
+    EXPECT_NEAR(partial.actuationCost, cold.actuationCost, 1e-5 * cold.actuationCost);
+}
+
+TEST(NmpcSolver, CanStartFromThePreviousSolution)
+{
+    errt::NmpcOptions o;
+    o.initialGuess = errt::NmpcOptions::InitialGuess::Previous;
+    errt::NmpcSolver solver(uav(), o);
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const auto path = turnPath(start, 0.75, 15, 45);
+    const Eigen::VectorXd x0 = uav()->restState(start);
+    const errt::NmpcSummary first = solver.solve(path, x0);
+    const errt::NmpcSummary second = solver.solve(path, x0);
+    EXPECT_FALSE(first.warmStarted);
+    EXPECT_TRUE(second.warmStarted);
+    EXPECT_LE(second.iterations, first.iterations);
+    EXPECT_NEAR(second.actuationCost, first.actuationCost, 1e-5 * first.actuationCost);
+    solver.clearWarmStart();
+    EXPECT_FALSE(solver.solve(path, x0).warmStarted);
+}
+
+TEST(NmpcSolver, ReusableAcrossPathsAndHorizons)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const Eigen::VectorXd x0 = uav()->restState(start);
+    const auto a = turnPath(start, 0.75, 10, 40);
+    const auto b = linePath(start, Eigen::Vector3d(1, 1, 0.2), 0.75, 30);
+    const double first = solver.solve(a, x0).actuationCost;
+    solver.solve(b, x0);
+    EXPECT_NEAR(solver.solve(a, x0).actuationCost, first, 1e-6 * first);
+
+    errt::NmpcOptions shorter;
+    shorter.horizon = 20;
+    solver.setOptions(shorter);
+    errt::NmpcSolver fresh(uav(), shorter);
+    const errt::NmpcSummary s = solver.solve(a, x0);
+    EXPECT_EQ(s.inputs.size(), 20u);
+    EXPECT_NEAR(s.actuationCost, fresh.solve(a, x0).actuationCost, 1e-6 * s.actuationCost);
+
+    solver.setOptions(errt::NmpcOptions());
+    EXPECT_NEAR(solver.solve(a, x0).actuationCost, first, 1e-6 * first);
+}
+
+TEST(NmpcSolver, FormulationsAndHessiansAgree)
+{
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const auto path = turnPath(start, 0.75, 12, 40);
+    const Eigen::VectorXd x0 = uav()->restState(start);
+    const double reference = errt::NmpcSolver(uav()).solve(path, x0).actuationCost;
+    errt::NmpcOptions o;
+    o.hessian = errt::NmpcOptions::Hessian::GaussNewton;
+    EXPECT_NEAR(errt::NmpcSolver(uav(), o).solve(path, x0).actuationCost, reference, 1e-4 * reference);
+    o = {};
+    o.formulation = errt::NmpcOptions::Formulation::SingleShooting;
+    errt::NmpcSolver single(uav(), o);
+    const errt::NmpcSummary first = single.solve(path, x0);
+    EXPECT_NEAR(first.actuationCost, reference, 1e-4 * reference);
+    // Reused for another path and start, starting where the last solve ended (nothing stale may be kept).
+    const auto other = linePath(start, Eigen::Vector3d(1, -1, 0.3), 0.75, 30);
+    const Eigen::VectorXd x1 = cruiseState(start, 1.0);
+    const double expected = errt::NmpcSolver(uav()).solve(other, x1).actuationCost;
+    EXPECT_NEAR(single.solve(other, x1, first.inputs).actuationCost, expected, 1e-4 * expected);
+}
+
+TEST(NmpcSolver, BadInputGivesAClearError)
+{
+    errt::NmpcOptions bad;
+    bad.horizon = 0;
+    try
+    {
+        errt::NmpcSolver solver(uav(), bad);
+        FAIL() << "expected errt::Exception";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("horizon n_p must be >= 1, got 0"), std::string::npos) << e.what();
+    }
+    bad = {};
+    bad.sampleTime = -0.5;
+    EXPECT_THROW(errt::NmpcSolver(uav(), bad), errt::Exception);
+    bad = {};
+    bad.inputRateWeights[1] = -1;
+    EXPECT_THROW(errt::NmpcSolver(uav(), bad), errt::Exception);
+    bad = {};
+    bad.ipoptOptions["no_such_option"] = "1";
+    EXPECT_THROW(errt::NmpcSolver(uav(), bad), errt::Exception);
+    EXPECT_THROW(errt::NmpcSolver(nullptr), errt::Exception);
+
+    errt::NmpcSolver solver(uav());
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1});
+    auto message = [&](const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x) -> std::string {
+        try
+        {
+            solver.solve(path, x);
+        }
+        catch (const errt::Exception &e)
+        {
+            return e.what();
+        }
+        return "no exception";
+    };
+    EXPECT_NE(message({}, x0).find("the path is empty"), std::string::npos);
+    EXPECT_NE(message({{0, 0, 1}, {0, std::nan(""), 1}}, x0).find("path point 1 is not finite"), std::string::npos);
+    EXPECT_NE(message({{0, 0, 1}}, Eigen::VectorXd::Zero(6)).find("must have 8 entries"), std::string::npos);
+    Eigen::VectorXd nanState = x0;
+    nanState[3] = std::numeric_limits<double>::infinity();
+    EXPECT_NE(message({{0, 0, 1}}, nanState).find("not finite"), std::string::npos);
+    EXPECT_THROW(solver.solve({{0, 0, 1}}, x0, std::vector<Eigen::VectorXd>{Eigen::VectorXd::Zero(2)}),
+                 errt::Exception);
+    // The solver still works after rejected input.
+    EXPECT_TRUE(solver.solve({{0, 0, 1}}, x0).succeeded());
+}
+
+TEST(NmpcSolver, IterationLimitIsFlaggedWithADefinedCost)
+{
+    errt::NmpcOptions o;
+    o.maxIterations = 1;
+    errt::NmpcSolver solver(uav(), o);
+    const Eigen::Vector3d start(0, 0, 1.5);
+    const errt::NmpcSummary s = solver.solve(turnPath(start, 0.75, 10, 50), uav()->restState(start));
+    EXPECT_EQ(s.status, errt::NmpcSummary::Status::IterationLimit) << s.briefReport();
+    EXPECT_FALSE(s.succeeded());
+    EXPECT_TRUE(std::isfinite(s.actuationCost));
+    EXPECT_GE(s.actuationCost, 0.0);
+    EXPECT_TRUE(std::isfinite(s.cost));
+    expectWithinBounds(s, o);
+    EXPECT_EQ(s.states.size(), 51u);
+}
+
+TEST(NmpcSolver, NumericalTroubleIsFlaggedNotThrown)
+{
+    // A model that produces NaN: the solver reports it and still returns defined input costs.
+    class NanModel : public RoverModel
+    {
+    public:
+        void step(const Eigen::Ref<const Eigen::VectorXd> &, const Eigen::Ref<const Eigen::VectorXd> &, double,
+                  Eigen::Ref<Eigen::VectorXd> next) const override
+        {
+            next.setConstant(std::nan(""));
+        }
+    };
+    errt::NmpcOptions o;
+    o.horizon = 10;
+    o.stateWeights = Eigen::VectorXd::Ones(5);
+    o.inputWeights = o.inputRateWeights = Eigen::Vector2d(1, 1);
+    o.inputReference = Eigen::Vector2d(0, 0);
+    o.inputLowerBounds = Eigen::Vector2d(-1, -1);
+    o.inputUpperBounds = Eigen::Vector2d(1, 1);
+    o.hessian = errt::NmpcOptions::Hessian::LimitedMemory;
+    errt::NmpcSolver solver(std::make_shared<NanModel>(), o);
+    errt::NmpcSummary s;
+    EXPECT_NO_THROW(s = solver.solve({{1, 0, 0}}, Eigen::VectorXd::Zero(5)));
+    EXPECT_FALSE(s.succeeded()) << s.briefReport();
+    EXPECT_TRUE(std::isfinite(s.actuationCost));
+    EXPECT_TRUE(std::isfinite(s.cost));  // flagged: the largest double
+}
+
+TEST(NmpcSolver, AnotherPlatformNeedsNoSolverChange)
+{
+    // A rover with first derivatives only (quasi-Newton Hessian) and the default, dense sparsity.
+    auto rover = std::make_shared<RoverModel>();
+    EXPECT_THROW(errt::NmpcSolver(rover, errt::NmpcOptions()), errt::Exception);  // UAV-sized options
+    errt::NmpcOptions o;
+    o.horizon = 20;
+    o.stateWeights.resize(5);
+    o.stateWeights << 10, 10, 0, 0, 0;
+    o.inputWeights = Eigen::Vector2d(1, 1);
+    o.inputRateWeights = Eigen::Vector2d(1, 1);
+    o.inputReference = Eigen::Vector2d(0, 0);
+    o.inputLowerBounds = Eigen::Vector2d(-1, -0.5);
+    o.inputUpperBounds = Eigen::Vector2d(1, 0.5);
+    o.hessian = errt::NmpcOptions::Hessian::LimitedMemory;
+    errt::NmpcSolver solver(rover, o);
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(5);
+    x0[3] = 1.0;  // 1 m/s along +x
+    const errt::NmpcSummary s = solver.solve(linePath({0, 0, 0}, Eigen::Vector3d::UnitX(), 0.5, 30), x0);
+    EXPECT_TRUE(s.succeeded()) << s.briefReport();
+    EXPECT_LT(s.actuationCost, 0.1);
+    for (unsigned int j = 0; j < 20; ++j)
+        EXPECT_NEAR(s.states[j][0], 0.5 * j, 0.05);
+}
+
+TEST(NmpcSolver, IpoptPrintsNothing)
+{
+    errt::NmpcSolver solver(uav());
+    ::testing::internal::CaptureStdout();
+    solver.solve(linePath({0, 0, 1}, Eigen::Vector3d::UnitX(), 0.75, 20), uav()->restState({0, 0, 1}));
+    EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+}
+
+TEST(NmpcSolver, SeparateSolversInSeparateThreads)
+{
+    // Two solvers, each used by one thread, must give the answers a single thread gives.
+    std::vector<std::vector<Eigen::Vector3d>> paths;
+    for (int k = 0; k < 6; ++k)
+        paths.push_back(turnPath({0, 0, 1.5}, 0.75, 5 + 3 * k, 40));
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    std::vector<double> expected;
+    {
+        errt::NmpcSolver solver(uav());
+        for (const auto &p : paths)
+            expected.push_back(solver.solve(p, x0).actuationCost);
+    }
+    std::vector<double> got[2];
+    auto work = [&](int t) {
+        errt::NmpcSolver solver(uav());
+        for (int round = 0; round < 2; ++round)
+            for (const auto &p : paths)
+                got[t].push_back(solver.solve(p, x0).actuationCost);
+    };
+    std::thread a(work, 0), b(work, 1);
+    a.join();
+    b.join();
+    for (int t = 0; t < 2; ++t)
+    {
+        ASSERT_EQ(got[t].size(), 2 * paths.size());
+        for (std::size_t i = 0; i < got[t].size(); ++i)
+            EXPECT_NEAR(got[t][i], expected[i % paths.size()], 1e-6 * expected[i % paths.size()]);
+    }
+}
