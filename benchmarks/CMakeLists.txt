@@ -3,6 +3,9 @@ find_package(benchmark REQUIRED)
 
 add_executable(errt_micro_benchmarks
   MapBenchmarks.cpp
+  ExplorationBenchmarks.cpp
+  WorldBenchmarks.cpp
+  NmpcBenchmarks.cpp
 )
 target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark benchmark::benchmark_main

@@ -10,10 +10,32 @@ target_sources(errt PRIVATE
   map/VoxelMotionValidator.cpp
   map/StatePosition.cpp
   # world
+  world/CaveGenerator.cpp
+  world/CaveOptions.cpp
+  world/OcTreeFile.cpp
+  world/VoxelCounts.cpp
+  world/VoxelGrid.cpp
+  world/World.cpp
   # sensor
+  sensor/SensorModel.cpp
+  sensor/LidarModel.cpp
+  sensor/SensorVisibility.cpp
   # exploration
+  exploration/GoalGenerator.cpp
+  exploration/InformationGain.cpp
   # nmpc
+  nmpc/DynamicsModel.cpp
+  nmpc/UavModel.cpp
+  nmpc/NmpcOptions.cpp
+  nmpc/NmpcSummary.cpp
+  nmpc/NmpcProblem.cpp
+  nmpc/MultipleShootingProblem.cpp
+  nmpc/SingleShootingProblem.cpp
+  nmpc/NmpcTnlp.cpp
+  nmpc/NmpcSolver.cpp
   # objectives
+  objectives/ActuationObjective.cpp
+  objectives/InformationGainObjective.cpp
 )
 
 target_include_directories(errt PUBLIC

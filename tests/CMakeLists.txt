@@ -16,8 +16,47 @@ errt_add_test(test_map
   unit/map/MotionValidatorTest.cpp
 )
 # world
+errt_add_test(test_world
+  unit/world/CaveGeneratorTest.cpp
+  unit/world/WorldIoTest.cpp
+  unit/world/WorldTest.cpp
+)
+# `errt world ...` end to end: each case runs the built errt executable (tests/cli/WorldCliTest.cmake).
+foreach(case generate_info determinism help info_missing info_corrupt info_truncated bad_resolution
+        unwritable_output)
+  add_test(NAME cli_world_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_world_${case}
+            -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/WorldCliTest.cmake)
+  set_tests_properties(cli_world_${case} PROPERTIES TIMEOUT 120 LABELS cli)
+endforeach()
 # sensor and exploration
+errt_add_test(test_sensor
+  unit/sensor/LidarModelTest.cpp
+  unit/sensor/SensorVisibilityTest.cpp
+)
+errt_add_test(test_exploration
+  unit/exploration/InformationGainTest.cpp
+  unit/exploration/GoalGeneratorTest.cpp
+  unit/exploration/InformationGainObjectiveTest.cpp
+)
 # nmpc
+errt_add_test(test_nmpc
+  unit/nmpc/UavModelTest.cpp
+  unit/nmpc/NmpcOptionsTest.cpp
+  unit/nmpc/NmpcProblemTest.cpp
+  unit/nmpc/NmpcSolverTest.cpp
+  unit/nmpc/ActuationObjectiveTest.cpp
+)
+# The derivative tests reach the solver-independent NLP classes in src/nmpc.
+target_include_directories(test_nmpc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# `errt nmpc` on a small path: JSON on success, one error line naming the line on bad input.
+add_test(NAME cli_nmpc_json COMMAND errt_cli nmpc --path ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_line.csv
+  --config ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_config.yaml --json)
+set_tests_properties(cli_nmpc_json PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "\"status\": \"success\"")
+add_test(NAME cli_nmpc_bad_csv COMMAND errt_cli nmpc --path ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_config.yaml)
+set_tests_properties(cli_nmpc_bad_csv PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "errt: error: .*nmpc_config.yaml:2: expected the header 'x,y,z'")
 # cli
 
 # The installed-package consumer: configure, build and run tests/consumer against an install prefix.

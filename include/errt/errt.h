@@ -6,6 +6,8 @@
  */
 
 #include <errt/Exception.h>
+#include <errt/exploration/GoalGenerator.h>
+#include <errt/exploration/InformationGain.h>
 #include <errt/map/Bounds.h>
 #include <errt/map/OctoMapValidityChecker.h>
 #include <errt/map/PlanningMap.h>
@@ -13,3 +15,19 @@
 #include <errt/map/StatePosition.h>
 #include <errt/map/VoxelMotionValidator.h>
 #include <errt/map/VoxelState.h>
+#include <errt/nmpc/DynamicsModel.h>
+#include <errt/nmpc/NmpcOptions.h>
+#include <errt/nmpc/NmpcSolver.h>
+#include <errt/nmpc/NmpcSummary.h>
+#include <errt/nmpc/UavModel.h>
+#include <errt/objectives/ActuationObjective.h>
+#include <errt/objectives/InformationGainObjective.h>
+#include <errt/sensor/LidarModel.h>
+#include <errt/sensor/SensorModel.h>
+#include <errt/sensor/SensorVisibility.h>
+#include <errt/world/CaveGenerator.h>
+#include <errt/world/CaveLayout.h>
+#include <errt/world/CaveOptions.h>
+#include <errt/world/VoxelCounts.h>
+#include <errt/world/VoxelGrid.h>
+#include <errt/world/World.h>

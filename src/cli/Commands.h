@@ -9,4 +9,7 @@ namespace errt::cli
 {
     /** @brief Register `errt world ...` (generate, info). */
     void registerWorldCommand(CLI::App &app);
+
+    /** @brief Register `errt nmpc` (actuation cost of a path). */
+    void registerNmpcCommand(CLI::App &app);
 }  // namespace errt::cli

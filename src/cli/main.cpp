@@ -16,6 +16,7 @@ int main(int argc, char **argv)
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Show help for every subcommand");
     errt::cli::registerWorldCommand(app);
+    errt::cli::registerNmpcCommand(app);
 
     try
     {

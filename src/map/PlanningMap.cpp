@@ -461,16 +461,27 @@ std::size_t errt::PlanningMap::count(VoxelState s) const
 
 bool errt::PlanningMap::sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const
 {
-    const double r2 = robotRadius_ * robotRadius_;
-    for (const auto &o : neighbourOffsets_)
+    // Only the voxels that the sphere's bounding box overlaps can be closer than the radius.
+    const double r = robotRadius_, r2 = r * r;
+    int lo[3], hi[3];
+    for (int i = 0; i < 3; ++i)
     {
-        const Eigen::Vector3i v = cell + o;
-        if (!blockedOrOutside(v))
-            continue;
-        const Eigen::Vector3d lo = boxMin(v);
-        if (pointBoxDistanceSquared(p, lo, lo + Eigen::Vector3d::Constant(resolution_)) < r2)
-            return true;
+        const double below = p[i] - (origin_[i] + cell[i] * resolution_);  // distance to the cell's lower face
+        const double above = resolution_ - below;
+        lo[i] = below < r ? -static_cast<int>(std::ceil((r - below) * inverseResolution_)) : 0;
+        hi[i] = above < r ? static_cast<int>(std::ceil((r - above) * inverseResolution_)) : 0;
     }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+            for (int x = lo[0]; x <= hi[0]; ++x)
+            {
+                const Eigen::Vector3i v = cell + Eigen::Vector3i(x, y, z);
+                if (!blockedOrOutside(v))
+                    continue;
+                const Eigen::Vector3d b = boxMin(v);
+                if (pointBoxDistanceSquared(p, b, b + Eigen::Vector3d::Constant(resolution_)) < r2)
+                    return true;
+            }
     return false;
 }
 
