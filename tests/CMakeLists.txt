@@ -57,6 +57,13 @@ set_tests_properties(cli_nmpc_json PROPERTIES LABELS cli
 add_test(NAME cli_nmpc_bad_csv COMMAND errt_cli nmpc --path ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_config.yaml)
 set_tests_properties(cli_nmpc_bad_csv PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "errt: error: .*nmpc_config.yaml:2: expected the header 'x,y,z'")
+# planners
+errt_add_test(test_planners
+  unit/planners/MultiGoalRegionTest.cpp
+  unit/planners/TrajectoryImproverTest.cpp
+  unit/planners/GenericPlannerTest.cpp
+  unit/planners/MultiGoalPlannerTest.cpp
+)
 # cli
 
 # The installed-package consumer: configure, build and run tests/consumer against an install prefix.

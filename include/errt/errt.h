@@ -22,6 +22,10 @@
 #include <errt/nmpc/UavModel.h>
 #include <errt/objectives/ActuationObjective.h>
 #include <errt/objectives/InformationGainObjective.h>
+#include <errt/planners/Candidate.h>
+#include <errt/planners/ERRT.h>
+#include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/TrajectoryImprover.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorModel.h>
 #include <errt/sensor/SensorVisibility.h>

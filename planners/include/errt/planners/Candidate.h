@@ -1,0 +1,31 @@
+#pragma once
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+
+namespace errt
+{
+    /** @brief One goal's result after an ERRT solve: its tree path, its improved path and its evaluation. */
+    struct Candidate
+    {
+        /** @brief Index of the goal in the MultiGoalRegion. */
+        std::size_t goal{0};
+        /** @brief Whether a tree vertex lies inside the goal's ball; when false the paths are null. */
+        bool reached{false};
+        /** @brief Cost (planner objective) of the lowest-cost tree vertex inside the goal's ball. */
+        double treeCost{std::numeric_limits<double>::infinity()};
+        /** @brief The tree path, root ... lowest-cost vertex inside the goal's ball. */
+        std::shared_ptr<ompl::geometric::PathGeometric> treePath;
+        /** @brief Whether the improvement joined the goal centre itself (otherwise the path ends at the vertex). */
+        bool goalConnected{false};
+        /** @brief The improved and interpolated path: these states are the trajectory. */
+        std::shared_ptr<ompl::geometric::PathGeometric> path;
+        /** @brief Length of @c path (sum of state distances). */
+        double length{std::numeric_limits<double>::infinity()};
+        /** @brief Path-level cost from the candidate evaluator (default: length); the least is selected. */
+        double cost{std::numeric_limits<double>::infinity()};
+    };
+}  // namespace errt

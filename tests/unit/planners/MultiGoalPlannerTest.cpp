@@ -1,0 +1,357 @@
+// ERRT with a MultiGoalRegion on hand-built octree maps.
+
+#include "TestMaps.h"
+
+#include <errt/Exception.h>
+#include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/VoxelMotionValidator.h>
+#include <errt/planners/ERRT.h>
+#include <errt/planners/MultiGoalRegion.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    constexpr double kGoalRadius = 0.5;
+
+    /**
+     * 16 x 16 x 3 m of known free space at 1 m voxels with a wall x in [7, 9), y in [0, 11) (the way round is
+     * y > 11) and a pillar [3, 5) x [8, 10); robot radius 0.3 m. Start (2, 2, 1.5).
+     */
+    struct Map
+    {
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        std::shared_ptr<errt::MultiGoalRegion> goals;
+
+        Map()
+        {
+            auto tree = errt::test::makeTree(1.0);
+            errt::test::fillBox(*tree, {0, 0, 0}, {16, 16, 3}, false);
+            errt::test::fillBox(*tree, {7, 0, 0}, {9, 11, 3}, true);
+            errt::test::fillBox(*tree, {3, 8, 0}, {5, 10, 3}, true);
+            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+            ob::RealVectorBounds b(3);
+            b.setLow(0.0);
+            b.setHigh(16.0);
+            b.setHigh(2, 3.0);
+            space->setBounds(b);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, tree, 0.3));
+            si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(si));
+            si->setup();
+            pdef = std::make_shared<ob::ProblemDefinition>(si);
+            pdef->addStartState(point(2, 2, 1.5));
+            goals = std::make_shared<errt::MultiGoalRegion>(si);
+            pdef->setGoal(goals);
+        }
+
+        ob::ScopedState<ob::RealVectorStateSpace> point(double x, double y, double z) const
+        {
+            ob::ScopedState<ob::RealVectorStateSpace> s(si);
+            s[0] = x;
+            s[1] = y;
+            s[2] = z;
+            return s;
+        }
+
+        void addDefaultGoals()
+        {
+            const std::array<std::array<double, 2>, 7> xy{
+                {{4, 13}, {12, 2}, {14, 14}, {2, 14}, {12, 8}, {5, 5}, {14, 11}}};
+            for (const auto &g : xy)
+                goals->addGoal(point(g[0], g[1], 1.5).get(), kGoalRadius);
+        }
+    };
+
+    std::shared_ptr<errt::ERRT> makePlanner(const Map &map, unsigned int iterations)
+    {
+        auto planner = std::make_shared<errt::ERRT>(map.si);
+        planner->setIterations(iterations);
+        planner->setProblemDefinition(map.pdef);
+        planner->setup();
+        return planner;
+    }
+
+    std::vector<std::vector<double>> flatten(const std::vector<errt::Candidate> &candidates,
+                                             const ob::SpaceInformationPtr &si)
+    {
+        std::vector<std::vector<double>> out;
+        for (const auto &c : candidates)
+        {
+            out.emplace_back();
+            if (!c.reached)
+                continue;
+            for (const ob::State *s : c.path->getStates())
+            {
+                std::vector<double> v;
+                si->getStateSpace()->copyToReals(v, s);
+                out.back().insert(out.back().end(), v.begin(), v.end());
+            }
+        }
+        return out;
+    }
+}  // namespace
+
+TEST(ERRTMultiGoal, EveryReachedGoalHasACollisionFreePathFromTheStart)
+{
+    ompl::RNG::setSeed(7);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 1500);
+    ASSERT_EQ(planner->ob::Planner::solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::Selected);
+    const auto &cands = planner->getCandidates();
+    ASSERT_EQ(cands.size(), 7u);
+    unsigned int reached = 0;
+    const ob::State *start = map.pdef->getStartState(0);
+    for (const auto &c : cands)
+    {
+        if (!c.reached)
+        {
+            EXPECT_FALSE(c.path);
+            continue;
+        }
+        ++reached;
+        const auto &states = c.path->getStates();
+        ASSERT_GE(states.size(), 2u);
+        EXPECT_EQ(map.si->distance(states.front(), start), 0.0) << "goal " << c.goal;
+        EXPECT_LE(map.si->distance(states.back(), map.goals->getGoal(c.goal)), kGoalRadius) << "goal " << c.goal;
+        for (std::size_t k = 0; k + 1 < states.size(); ++k)
+        {
+            EXPECT_TRUE(map.si->checkMotion(states[k], states[k + 1])) << "goal " << c.goal << " segment " << k;
+            EXPECT_LE(map.si->distance(states[k], states[k + 1]), 0.75 + 1e-9);
+        }
+        EXPECT_NEAR(c.length, c.path->length(), 1e-9);
+        EXPECT_DOUBLE_EQ(c.cost, c.length);  // default evaluator
+        // The tree path ends inside the goal ball too; by the triangle inequality the improvement adds at most
+        // the last vertex's distance to the goal centre (< radius).
+        EXPECT_TRUE(map.goals->isInGoal(c.treePath->getStates().back(), c.goal));
+        EXPECT_LE(c.length, c.treePath->length() + kGoalRadius + 1e-9);
+        if (c.goalConnected)
+        {
+            EXPECT_EQ(map.si->distance(states.back(), map.goals->getGoal(c.goal)), 0.0);
+        }
+    }
+    EXPECT_GE(reached, 5u);
+    EXPECT_EQ(planner->getGoalsReached(), reached);
+    EXPECT_EQ(planner->getPlannerProgressProperties().at("goals reached INTEGER")(), std::to_string(reached));
+
+    // Default evaluator: the selection is the shortest candidate (brute force).
+    int shortest = -1;
+    for (std::size_t i = 0; i < cands.size(); ++i)
+        if (cands[i].reached && (shortest < 0 || cands[i].length < cands[shortest].length))
+            shortest = static_cast<int>(i);
+    EXPECT_EQ(planner->getSelected(), shortest);
+    auto solution = map.pdef->getSolutionPath()->as<og::PathGeometric>();
+    EXPECT_EQ(solution->getStateCount(), cands[shortest].path->getStateCount());
+    EXPECT_NEAR(solution->length(), cands[shortest].length, 1e-12);
+    EXPECT_EQ(planner->getPlannerProgressProperties().at("best cost REAL")(), [&] {
+        std::ostringstream s;
+        s << std::setprecision(10) << cands[shortest].cost;
+        return s.str();
+    }());
+
+    // The planner data marks (and tags) one vertex per reached goal.
+    ob::PlannerData data(map.si);
+    planner->getPlannerData(data);
+    unsigned int tagged = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+        if (data.getVertex(v).getTag() > 0)
+        {
+            ++tagged;
+            EXPECT_TRUE(data.isGoalVertex(v));
+        }
+    EXPECT_EQ(tagged, reached);
+
+    const auto &t = planner->getStageTimes();
+    EXPECT_GT(t.tree, 0.0);
+    EXPECT_GE(t.total, t.tree + t.improvement + t.evaluation - 1e-9);
+}
+
+TEST(ERRTMultiGoal, PerGoalLengthsAreComparableToSeparateRRTstarRuns)
+{
+    ompl::RNG::setSeed(11);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 1500);
+    ASSERT_EQ(planner->ob::Planner::solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    double ratioSum = 0.0, treeRatioSum = 0.0;
+    int compared = 0;
+    for (const auto &c : planner->getCandidates())
+    {
+        if (!c.reached)
+            continue;
+        auto pdef = std::make_shared<ob::ProblemDefinition>(map.si);
+        pdef->addStartState(map.pdef->getStartState(0));
+        auto goal = std::make_shared<ob::GoalState>(map.si);
+        goal->setState(map.goals->getGoal(c.goal));
+        goal->setThreshold(kGoalRadius);
+        pdef->setGoal(goal);
+        og::RRTstar rrt(map.si);
+        rrt.setProblemDefinition(pdef);
+        rrt.setup();
+        rrt.solve(ob::plannerOrTerminationCondition(
+            ob::timedPlannerTerminationCondition(30.0),
+            ob::PlannerTerminationCondition([&rrt] { return rrt.numIterations() >= 1500; })));
+        if (!pdef->hasExactSolution())
+            continue;
+        const double rrtLength = pdef->getSolutionPath()->as<og::PathGeometric>()->length();
+        ratioSum += c.length / rrtLength;
+        treeRatioSum += c.treePath->length() / rrtLength;
+        ++compared;
+    }
+    ASSERT_GE(compared, 4);
+    const double meanRatio = ratioSum / compared;
+    RecordProperty("mean_length_ratio", std::to_string(meanRatio));
+    RecordProperty("mean_tree_length_ratio", std::to_string(treeRatioSum / compared));
+    EXPECT_LE(meanRatio, 1.3);
+}
+
+TEST(ERRTMultiGoal, SameSeedSamePlan)
+{
+    auto run = [](std::uint_fast32_t seed) {
+        ompl::RNG::setSeed(seed);
+        Map map;
+        map.addDefaultGoals();
+        auto planner = makePlanner(map, 400);
+        planner->ob::Planner::solve(30.0);
+        return std::make_pair(flatten(planner->getCandidates(), map.si), planner->getSelected());
+    };
+    const auto a = run(1234);
+    const auto b = run(1234);
+    EXPECT_EQ(a.first, b.first);
+    EXPECT_EQ(a.second, b.second);
+    EXPECT_TRUE(std::any_of(a.first.begin(), a.first.end(), [](const auto &p) { return !p.empty(); }));
+    // The comparison can fail: another seed gives other paths.
+    EXPECT_NE(run(4321).first, a.first);
+}
+
+TEST(ERRTMultiGoal, CustomEvaluatorDecidesTheSelection)
+{
+    ompl::RNG::setSeed(5);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 800);
+    // Prefer the longest path; exclude goal 0 with NaN.
+    planner->setCandidateEvaluator([](std::vector<errt::Candidate> &cands) {
+        for (auto &c : cands)
+            if (c.reached)
+                c.cost = c.goal == 0 ? std::nan("") : -c.length;
+    });
+    ASSERT_EQ(planner->ob::Planner::solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &cands = planner->getCandidates();
+    int longest = -1;
+    for (std::size_t i = 1; i < cands.size(); ++i)
+        if (cands[i].reached && (longest < 0 || cands[i].length > cands[longest].length))
+            longest = static_cast<int>(i);
+    ASSERT_GE(longest, 0);
+    EXPECT_EQ(planner->getSelected(), longest);
+}
+
+TEST(ERRTMultiGoal, EvaluatorExcludingEveryCandidateSelectsNothing)
+{
+    ompl::RNG::setSeed(9);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 300);
+    planner->setCandidateEvaluator([](std::vector<errt::Candidate> &cands) {
+        for (auto &c : cands)
+            c.cost = std::nan("");
+    });
+    EXPECT_EQ(planner->ob::Planner::solve(30.0), ob::PlannerStatus::TIMEOUT);
+    EXPECT_GT(planner->getGoalsReached(), 0u);
+    EXPECT_EQ(planner->getSelected(), -1);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::NoGoalReached);
+    EXPECT_FALSE(map.pdef->hasSolution());
+}
+
+TEST(ERRTMultiGoal, AGoalAroundTheStartIsReachedByTheRoot)
+{
+    ompl::RNG::setSeed(13);
+    Map map;
+    map.goals->addGoal(map.point(2.3, 2, 1.5).get(), 0.5);
+    map.goals->addGoal(map.point(12, 2, 1.5).get(), 0.5);
+    auto planner = makePlanner(map, 200);
+    ASSERT_EQ(planner->ob::Planner::solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &c = planner->getCandidates().at(0);
+    ASSERT_TRUE(c.reached);
+    EXPECT_TRUE(c.goalConnected);
+    ASSERT_EQ(c.path->getStateCount(), 2u);
+    EXPECT_NEAR(c.length, 0.3, 1e-12);
+    EXPECT_EQ(planner->getSelected(), 0);
+    EXPECT_EQ(planner->getPlannerProgressProperties().at("iterations INTEGER")(), "200");
+}
+
+TEST(ERRTMultiGoal, ZeroGoalsIsADistinctOutcome)
+{
+    Map map;
+    auto planner = makePlanner(map, 100);
+    EXPECT_EQ(planner->ob::Planner::solve(5.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::NoGoals);
+    EXPECT_TRUE(planner->getCandidates().empty());
+}
+
+TEST(ERRTMultiGoal, UnreachedGoalsAreReportedAsSuch)
+{
+    Map map;
+    // Both balls lie inside the wall: no valid vertex can be in them.
+    map.goals->addGoal(map.point(8, 3, 1.5).get(), 0.4);
+    map.goals->addGoal(map.point(8, 6, 1.5).get(), 0.4);
+    auto planner = makePlanner(map, 200);
+    const auto status = planner->ob::Planner::solve(5.0);
+    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::NoGoalReached);
+    ASSERT_EQ(planner->getCandidates().size(), 2u);
+    for (const auto &c : planner->getCandidates())
+        EXPECT_FALSE(c.reached);
+    EXPECT_EQ(planner->getSelected(), -1);
+    EXPECT_EQ(planner->getGoalsReached(), 0u);
+}
+
+TEST(ERRTMultiGoal, StartInAnObstacleIsInvalid)
+{
+    Map map;
+    map.pdef->clearStartStates();
+    map.pdef->addStartState(map.point(8, 5, 1.5));
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 100);
+    EXPECT_EQ(planner->ob::Planner::solve(5.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::InvalidStart);
+}
+
+TEST(ERRTMultiGoal, RepeatedSolveAndClear)
+{
+    ompl::RNG::setSeed(3);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 300);
+    for (int k = 0; k < 3; ++k)
+    {
+        planner->ob::Planner::solve(10.0);
+        EXPECT_EQ(planner->getCandidates().size(), 7u);
+        planner->clear();
+        EXPECT_TRUE(planner->getCandidates().empty());
+        EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::None);
+        map.pdef->clearSolutionPaths();
+    }
+}
