@@ -5,3 +5,5 @@ function(errt_add_example name source)
 endfunction()
 
 errt_add_example(example_validity_checker validity_checker.cpp)
+errt_add_example(example_nmpc_solve nmpc_solve.cpp)
+errt_add_example(example_multi_goal_planner multi_goal_planner.cpp)

@@ -64,6 +64,17 @@ errt_add_test(test_planners
   unit/planners/GenericPlannerTest.cpp
   unit/planners/MultiGoalPlannerTest.cpp
 )
+errt_add_test(test_exploration_planner
+  unit/planners/ExplorationPlannerTest.cpp
+)
+target_compile_definitions(test_exploration_planner PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# `errt plan` end to end on the shipped partial cave map (tests/cli/PlanCliTest.cmake).
+foreach(case json rrtstar missing_map start_outside start_unknown)
+  add_test(NAME cli_plan_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DMAP=${CMAKE_CURRENT_SOURCE_DIR}/data/cave1_known30.bt
+            -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/PlanCliTest.cmake)
+  set_tests_properties(cli_plan_${case} PROPERTIES TIMEOUT 120 LABELS cli)
+endforeach()
 # cli
 
 # The installed-package consumer: configure, build and run tests/consumer against an install prefix.

@@ -24,6 +24,8 @@
 #include <errt/objectives/InformationGainObjective.h>
 #include <errt/planners/Candidate.h>
 #include <errt/planners/ERRT.h>
+#include <errt/planners/ExplorationEvaluator.h>
+#include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/TrajectoryImprover.h>
 #include <errt/sensor/LidarModel.h>

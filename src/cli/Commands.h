@@ -12,4 +12,7 @@ namespace errt::cli
 
     /** @brief Register `errt nmpc` (actuation cost of a path). */
     void registerNmpcCommand(CLI::App &app);
+
+    /** @brief Register `errt plan` (one exploration planning call on a known map). */
+    void registerPlanCommand(CLI::App &app);
 }  // namespace errt::cli

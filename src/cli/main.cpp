@@ -17,6 +17,7 @@ int main(int argc, char **argv)
     app.set_help_all_flag("--help-all", "Show help for every subcommand");
     errt::cli::registerWorldCommand(app);
     errt::cli::registerNmpcCommand(app);
+    errt::cli::registerPlanCommand(app);
 
     try
     {

@@ -1,0 +1,143 @@
+#pragma once
+
+#include <errt/exploration/GoalGenerator.h>
+#include <errt/map/Bounds.h>
+#include <errt/nmpc/NmpcSolver.h>
+#include <errt/planners/Candidate.h>
+#include <errt/planners/ExplorationEvaluator.h>
+
+#include <ompl/base/PlannerStatus.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace octomap
+{
+    class OcTree;
+}
+
+namespace errt
+{
+    /**
+     * @brief One exploration planning call (paper, Algorithm 3) from a known map, the robot's measured state and
+     * the paper's Table I parameters.
+     *
+     * solve() builds, for that call only (every parameter may change from one call to the next, paper
+     * Section III-C-5): a RealVectorStateSpace(3) over the bounds, one PlanningMap snapshot at g_res (unknown is
+     * an obstacle for the robot), its OctoMapValidityChecker and VoxelMotionValidator, one LidarModel
+     * (r_s, theta_s, l_s) and one SensorVisibility shared by the GoalGenerator (Algorithm 1) and the
+     * InformationGain (Algorithm 2), a MultiGoalRegion of the n_goal goals, an ERRT planner of `iter` iterations
+     * whose candidates are evaluated by an ExplorationEvaluator (K_d, K_nu, K_a, NMPC with Q_u and Q_du), and
+     * runs it.
+     *
+     * Determinism: solve() calls ompl::RNG::setSeed(seed) (process-wide) before building the planner, so the same
+     * inputs and seed give a bit-identical plan. With Planner::RRTstar, OMPL's stock RRTstar grows a tree for the
+     * same iterations on the same space, checker and MultiGoalRegion; its one solution path (interpolated at the
+     * same spacing) is the only reached candidate and is evaluated the same way.
+     *
+     * The NMPC solver is kept between calls (one Ipopt application); not thread-safe.
+     */
+    class ExplorationProblem
+    {
+    public:
+        /** @brief The tree planner. */
+        enum class Planner
+        {
+            ERRT,    ///< errt::ERRT: one tree, a candidate per goal
+            RRTstar  ///< OMPL's RRTstar toward the same MultiGoalRegion: one candidate (baseline)
+        };
+
+        /** @brief Table I parameters (their paper names in the comments and in error messages) and practical ones. */
+        struct Parameters
+        {
+            std::size_t nGoal{40};                                 ///< n_goal: candidate goals wanted (>= 1)
+            double rS{6.0};                                        ///< r_s: lidar range [m] (> 0)
+            double thetaS{32.0 * 3.14159265358979323846 / 180.0};  ///< theta_s: vertical field of view [rad] (0, pi)
+            double lS{0.1};                                        ///< l_s: lidar inner array size [m] (>= 0)
+            double kD{1.0};                                        ///< K_d: distance weight (>= 0)
+            double kNu{1.0};                                       ///< K_nu: information-gain weight (>= 0)
+            double kA{1.0};                      ///< K_a: actuation weight (>= 0; the paper's sum is 1)
+            Eigen::Vector3d qU{2.0, 2.0, 2.0};   ///< Q_u: diagonal of the NMPC input weight (>= 0)
+            Eigen::Vector3d qDu{2.0, 2.0, 2.0};  ///< Q_du: diagonal of the NMPC input-rate weight (>= 0)
+            unsigned int iter{1500};             ///< iter: tree iterations (>= 1)
+            double gRes{0.0};                    ///< g_res: grid resolution [m]; 0 = the octree's own
+            unsigned int nP{50};                 ///< n_p: NMPC horizon (>= 1)
+            double robotRadius{0.4};             ///< robot sphere radius [m] (> 0)
+            double range{1.5};                   ///< tree extension length [m] (> 0; RRT*'s `range`)
+            double goalRadius{0.5};              ///< radius of each goal's ball [m] (> 0)
+            double interpolationSpacing{0.75};   ///< path point spacing [m] (> 0)
+            std::uint64_t seed{1};               ///< seed of goals and tree
+            bool pruning{true};                  ///< exact lower-bound pruning of NMPC solves
+            Planner planner{Planner::ERRT};      ///< tree planner
+
+            /** @brief Empty when valid, else a message naming the first bad parameter and its bound. */
+            std::string validate() const;
+        };
+
+        /** @brief How a call ended. */
+        enum class Outcome
+        {
+            Selected,             ///< a candidate was selected (PlannerStatus::EXACT_SOLUTION)
+            ExplorationComplete,  ///< no free point of the map sees unknown space (GoalGenerator::NoGoalExists)
+            NoCandidate,          ///< goals exist, but none was reached or every reached one sees nothing new
+            InvalidStart          ///< the robot is outside the bounds, in collision or in unknown space
+        };
+
+        /** @brief Wall-clock seconds of each stage. */
+        struct StageTimes
+        {
+            double goals{0.0};    ///< map snapshot, visibility index and goal generation
+            double tree{0.0};     ///< tree growth
+            double improve{0.0};  ///< candidate extraction and trajectory improvement
+            double gain{0.0};     ///< information gain
+            double nmpc{0.0};     ///< NMPC solves
+            double select{0.0};   ///< bounds, ordering and choice
+            double total{0.0};    ///< the whole solve()
+        };
+
+        /** @brief The result of solve(). */
+        struct Result
+        {
+            Outcome outcome{Outcome::NoCandidate};  ///< see Outcome
+            ompl::base::PlannerStatus status;       ///< the planner's status (INVALID_START, ...)
+            GoalGenerator::Status goalStatus{GoalGenerator::Status::NoGoalExists};  ///< goal generation's status
+            std::vector<Eigen::Vector3d> goals;  ///< the goals, in MultiGoalRegion order
+            std::vector<Candidate> candidates;   ///< one per goal (paths hold their space information)
+            std::vector<ExplorationEvaluator::Evaluation> evaluations;  ///< one per candidate
+            int selected{-1};                                           ///< index of the selected candidate, or -1
+            std::vector<Eigen::Vector3d> path;  ///< the selected path's points (empty unless Selected)
+            std::size_t nmpcSolves{0};          ///< NMPC solves (pruning skips the rest)
+            StageTimes times;                   ///< see StageTimes
+            std::string message;                ///< one line on the outcome
+        };
+
+        /** @brief A problem; the NMPC solver is created on the first solve(). */
+        ExplorationProblem();
+        ~ExplorationProblem();
+
+        /**
+         * @brief Plan from @p state (the UAV's measured [p, v, phi, theta]; see uavState()) on the known map
+         * @p tree inside @p bounds.
+         * @throws errt::Exception for a null or empty tree, invalid bounds, a state of the wrong size or not
+         * finite, or invalid parameters (the message names the parameter).
+         */
+        Result solve(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Eigen::VectorXd &state,
+                     const Parameters &parameters);
+
+        /** @brief The UAV's measured state [p, v, roll, pitch]. */
+        static Eigen::VectorXd uavState(const Eigen::Vector3d &position,
+                                        const Eigen::Vector3d &velocity = Eigen::Vector3d::Zero(), double roll = 0.0,
+                                        double pitch = 0.0);
+
+    private:
+        NmpcSolverPtr solver_;
+    };
+
+    /** @brief "selected", "exploration_complete", "no_candidate" or "invalid_start". */
+    const char *toString(ExplorationProblem::Outcome outcome);
+}  // namespace errt

@@ -1,0 +1,477 @@
+// ExplorationEvaluator (paper cost, exact pruning) and ExplorationProblem (one exploration call) on the paper cave.
+
+#include <errt/Exception.h>
+#include <errt/exploration/InformationGain.h>
+#include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/PlanningMap.h>
+#include <errt/map/VoxelMotionValidator.h>
+#include <errt/nmpc/NmpcSolver.h>
+#include <errt/nmpc/UavModel.h>
+#include <errt/planners/ExplorationEvaluator.h>
+#include <errt/planners/ExplorationProblem.h>
+#include <errt/sensor/LidarModel.h>
+#include <errt/sensor/SensorVisibility.h>
+#include <errt/world/CaveGenerator.h>
+#include <errt/world/World.h>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <octomap/OcTree.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+
+namespace
+{
+    /** The paper cave of @p seed, 30 % explored from its start. */
+    struct Cave
+    {
+        std::shared_ptr<errt::World> world;
+        std::shared_ptr<const octomap::OcTree> known;
+        Eigen::Vector3d start;
+
+        explicit Cave(std::uint64_t seed)
+        {
+            world = std::make_shared<errt::World>(errt::CaveGenerator(errt::CaveOptions::paperCave(seed)).generate());
+            known = world->partiallyKnown(0.3);
+            start = *world->start();
+        }
+    };
+
+    errt::ExplorationProblem::Parameters testParameters(std::uint64_t seed)
+    {
+        errt::ExplorationProblem::Parameters p;
+        p.iter = 1000;
+        p.nGoal = 20;
+        p.nP = 20;
+        p.seed = seed;
+        return p;
+    }
+
+    std::vector<Eigen::Vector3d> positions(const errt::Candidate &c)
+    {
+        std::vector<Eigen::Vector3d> out;
+        for (const ob::State *s : c.path->getStates())
+        {
+            const auto *r = s->as<ob::RealVectorStateSpace::StateType>();
+            out.emplace_back(r->values[0], r->values[1], r->values[2]);
+        }
+        return out;
+    }
+
+    /** Gain and NMPC on the same snapshot as ExplorationProblem builds (defaults: g_res = octree's, r = 0.4). */
+    struct EvaluationSetup
+    {
+        std::shared_ptr<const errt::InformationGain> gain;
+        errt::NmpcSolverPtr solver;
+
+        EvaluationSetup(const Cave &cave, unsigned int horizon)
+        {
+            errt::PlanningMap::Options o;
+            o.robotRadius = 0.4;
+            auto map = std::make_shared<const errt::PlanningMap>(cave.known, cave.world->bounds(), o);
+            auto vis = std::make_shared<const errt::SensorVisibility>(map, std::make_shared<const errt::LidarModel>());
+            gain = std::make_shared<const errt::InformationGain>(vis);
+            errt::NmpcOptions n;
+            n.horizon = horizon;
+            solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);
+        }
+    };
+
+    /** Candidates of one ERRT call (paths with their points). */
+    std::vector<errt::Candidate> candidatesOf(const Cave &cave, std::uint64_t seed)
+    {
+        errt::ExplorationProblem problem;
+        const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start),
+                                     testParameters(seed));
+        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+        return r.candidates;
+    }
+
+    /** Brute force: index of the least K_a J_a + K_d length - K_nu nu over candidates with nu > 0 (ties: least). */
+    int bruteForce(const std::vector<errt::Candidate> &candidates, const errt::InformationGain &gain,
+                   errt::NmpcSolver &solver, const Eigen::VectorXd &x0, double kD, double kNu, double kA)
+    {
+        int best = -1;
+        double bestTotal = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+        {
+            if (!candidates[i].reached)
+                continue;
+            const std::vector<Eigen::Vector3d> p = positions(candidates[i]);
+            const std::size_t nu = gain.gain(p);
+            if (nu == 0)
+                continue;
+            solver.clearWarmStart();
+            const double ja = solver.solve(p, x0).actuationCost;
+            const double total = (kD * candidates[i].length - kNu * static_cast<double>(nu)) + kA * ja;
+            if (total < bestTotal)
+            {
+                bestTotal = total;
+                best = static_cast<int>(i);
+            }
+        }
+        return best;
+    }
+}  // namespace
+
+TEST(ExplorationEvaluator, PrunedSelectsExactlyWhatFullEvaluationSelects)
+{
+    std::size_t prunedSolves = 0, fullSolves = 0;
+    for (const std::uint64_t seed : {1u, 2u, 3u})
+    {
+        const Cave cave(seed);
+        const std::vector<errt::Candidate> base = candidatesOf(cave, seed);
+        ASSERT_FALSE(base.empty());
+        EvaluationSetup setup(cave, 20);
+        const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start, Eigen::Vector3d(0.3, -0.2, 0.0));
+        for (const double kNu : {0.05, 0.5, 5.0})
+        {
+            errt::ExplorationEvaluator::Options o;
+            o.gainWeight = kNu;
+            o.pruning = true;
+            errt::ExplorationEvaluator pruned(setup.gain, setup.solver, x0, o);
+            o.pruning = false;
+            errt::ExplorationEvaluator full(setup.gain, setup.solver, x0, o);
+            std::vector<errt::Candidate> a = base, b = base;
+            pruned.evaluate(a);
+            full.evaluate(b);
+            ASSERT_GE(full.getSelected(), 0);
+            EXPECT_EQ(pruned.getSelected(), full.getSelected()) << "seed " << seed << " K_nu " << kNu;
+            EXPECT_EQ(pruned.getSelected(),
+                      bruteForce(base, *setup.gain, *setup.solver, x0, o.distanceWeight, kNu, o.actuationWeight));
+            prunedSolves += pruned.getSolveCount();
+            fullSolves += full.getSolveCount();
+            const auto &ea = pruned.getEvaluations();
+            const auto &eb = full.getEvaluations();
+            ASSERT_EQ(ea.size(), base.size());
+            for (std::size_t i = 0; i < base.size(); ++i)
+            {
+                EXPECT_EQ(ea[i].state == errt::ExplorationEvaluator::State::NotReached, !base[i].reached);
+                EXPECT_EQ(ea[i].gain, eb[i].gain);
+                if (base[i].reached)
+                {
+                    EXPECT_EQ(ea[i].lowerBound, eb[i].lowerBound);
+                }
+                if (ea[i].solved())
+                {
+                    // Order-independent solves: the same J_a bit for bit.
+                    EXPECT_EQ(ea[i].actuation, eb[i].actuation);
+                    EXPECT_EQ(ea[i].total, eb[i].total);
+                    EXPECT_EQ(a[i].cost, ea[i].total);
+                }
+                else if (ea[i].state == errt::ExplorationEvaluator::State::Pruned)
+                {
+                    // A pruned candidate could not have won: its full total exceeds the best strictly.
+                    EXPECT_GT(eb[i].total, eb[static_cast<std::size_t>(full.getSelected())].total);
+                    EXPECT_GT(ea[i].lowerBound, ea[static_cast<std::size_t>(pruned.getSelected())].total);
+                    EXPECT_TRUE(std::isinf(a[i].cost));
+                }
+                if (eb[i].state != errt::ExplorationEvaluator::State::NotReached && eb[i].gain > 0)
+                {
+                    EXPECT_TRUE(eb[i].solved());
+                    EXPECT_GE(eb[i].actuation, 0.0);
+                    EXPECT_GE(eb[i].total, eb[i].lowerBound);
+                }
+                if (eb[i].gain == 0 && base[i].reached)
+                {
+                    EXPECT_EQ(eb[i].state, errt::ExplorationEvaluator::State::NoGain);
+                    EXPECT_TRUE(std::isnan(b[i].cost));
+                }
+            }
+        }
+    }
+    EXPECT_LT(prunedSolves, fullSolves);  // pruning does skip solves on these maps
+    std::cout << "[ info     ] NMPC solves over 9 evaluations: " << prunedSolves << " pruned, " << fullSolves << " full"
+              << std::endl;
+}
+
+TEST(ExplorationEvaluator, WithoutGainAndActuationWeightsTheShortestPathWins)
+{
+    const Cave cave(1);
+    const std::vector<errt::Candidate> base = candidatesOf(cave, 5);
+    EvaluationSetup setup(cave, 20);
+    errt::ExplorationEvaluator::Options o;
+    o.gainWeight = 0.0;
+    o.actuationWeight = 0.0;
+    errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, errt::ExplorationProblem::uavState(cave.start), o);
+    std::vector<errt::Candidate> c = base;
+    evaluator.evaluate(c);
+    int shortest = -1;
+    for (std::size_t i = 0; i < c.size(); ++i)
+        if (c[i].reached && setup.gain->gain(positions(c[i])) > 0 &&
+            (shortest < 0 || c[i].length < c[static_cast<std::size_t>(shortest)].length))
+            shortest = static_cast<int>(i);
+    ASSERT_GE(shortest, 0);
+    EXPECT_EQ(evaluator.getSelected(), shortest);
+    EXPECT_LE(evaluator.getSolveCount(), 2u);  // J_a = 0 weight: the first total equals its bound
+}
+
+TEST(ExplorationEvaluator, WithALargeGainWeightTheHighestGainPathWins)
+{
+    const Cave cave(2);
+    const std::vector<errt::Candidate> base = candidatesOf(cave, 7);
+    EvaluationSetup setup(cave, 20);
+    errt::ExplorationEvaluator::Options o;
+    o.gainWeight = 1e6;
+    errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, errt::ExplorationProblem::uavState(cave.start), o);
+    std::vector<errt::Candidate> c = base;
+    evaluator.evaluate(c);
+    std::size_t most = 0;
+    for (const errt::Candidate &k : c)
+        if (k.reached)
+            most = std::max(most, setup.gain->gain(positions(k)));
+    ASSERT_GT(most, 0u);
+    ASSERT_GE(evaluator.getSelected(), 0);
+    EXPECT_EQ(evaluator.getEvaluations()[static_cast<std::size_t>(evaluator.getSelected())].gain, most);
+}
+
+TEST(ExplorationEvaluator, RejectsBadInput)
+{
+    const Cave cave(1);
+    EvaluationSetup setup(cave, 5);
+    errt::ExplorationEvaluator::Options o;
+    o.gainWeight = std::nan("");
+    try
+    {
+        errt::ExplorationEvaluator e(setup.gain, setup.solver, errt::ExplorationProblem::uavState(cave.start), o);
+        FAIL() << "NaN K_nu accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("K_nu"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(errt::ExplorationEvaluator(setup.gain, setup.solver, Eigen::VectorXd::Zero(3)), errt::Exception);
+    EXPECT_THROW(errt::ExplorationEvaluator(nullptr, setup.solver, Eigen::VectorXd::Zero(8)), errt::Exception);
+}
+
+TEST(ExplorationProblem, PlansACollisionFreePathThatSeesUnknownSpace)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const auto params = testParameters(3);
+    const auto r =
+        problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), params);
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+    EXPECT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_GE(r.selected, 0);
+    ASSERT_EQ(r.candidates.size(), r.goals.size());
+    ASSERT_EQ(r.evaluations.size(), r.candidates.size());
+    const auto &e = r.evaluations[static_cast<std::size_t>(r.selected)];
+    EXPECT_GT(e.gain, 0u);
+    EXPECT_TRUE(e.solved());
+    EXPECT_EQ(r.candidates[static_cast<std::size_t>(r.selected)].cost, e.total);
+    for (const auto &k : r.evaluations)
+    {
+        if (k.solved())
+        {
+            EXPECT_GE(k.total, e.total);
+        }
+    }
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_EQ(r.path.front(), cave.start);
+
+    // Collision free on an independently built checker and motion validator.
+    errt::PlanningMap::Options o;
+    o.robotRadius = params.robotRadius;
+    auto map = std::make_shared<const errt::PlanningMap>(cave.known, cave.world->bounds(), o);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds b(3);
+    for (unsigned int i = 0; i < 3; ++i)
+    {
+        b.setLow(i, cave.world->bounds().min[i]);
+        b.setHigh(i, cave.world->bounds().max[i]);
+    }
+    space->setBounds(b);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, map));
+    si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(si, map));
+    si->setup();
+    ob::ScopedState<ob::RealVectorStateSpace> s1(si), s2(si);
+    for (std::size_t k = 1; k < r.path.size(); ++k)
+    {
+        for (unsigned int i = 0; i < 3; ++i)
+        {
+            s1[i] = r.path[k - 1][i];
+            s2[i] = r.path[k][i];
+        }
+        EXPECT_TRUE(si->isValid(s2.get())) << "point " << k;
+        EXPECT_TRUE(si->checkMotion(s1.get(), s2.get())) << "segment " << k;
+        EXPECT_LE((r.path[k] - r.path[k - 1]).norm(), params.interpolationSpacing + 1e-9);
+    }
+    EXPECT_GT(r.times.total, 0.0);
+    EXPECT_GE(r.times.total, r.times.goals + r.times.tree);
+    EXPECT_GE(r.nmpcSolves, 1u);
+}
+
+TEST(ExplorationProblem, SameSeedSamePlan)
+{
+    const Cave cave(2);
+    errt::ExplorationProblem problem;
+    const auto x0 = errt::ExplorationProblem::uavState(cave.start);
+    const auto a = problem.solve(cave.known, cave.world->bounds(), x0, testParameters(11));
+    const auto b = problem.solve(cave.known, cave.world->bounds(), x0, testParameters(11));
+    ASSERT_EQ(a.outcome, errt::ExplorationProblem::Outcome::Selected) << a.message;
+    EXPECT_EQ(a.selected, b.selected);
+    EXPECT_EQ(a.goals, b.goals);
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (std::size_t i = 0; i < a.path.size(); ++i)
+        EXPECT_EQ(a.path[i], b.path[i]) << "point " << i;  // bit-identical
+    ASSERT_EQ(a.evaluations.size(), b.evaluations.size());
+    for (std::size_t i = 0; i < a.evaluations.size(); ++i)
+    {
+        const double ca = a.candidates[i].cost, cb = b.candidates[i].cost;
+        EXPECT_TRUE((std::isnan(ca) && std::isnan(cb)) || ca == cb) << i << ": " << ca << " vs " << cb;
+    }
+    const auto c = problem.solve(cave.known, cave.world->bounds(), x0, testParameters(12));
+    EXPECT_NE(a.goals, c.goals);  // the seed matters
+}
+
+TEST(ExplorationProblem, FullyKnownMapIsExplorationComplete)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const auto r = problem.solve(cave.world->tree(), cave.world->bounds(),
+                                 errt::ExplorationProblem::uavState(cave.start), testParameters(1));
+    EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::ExplorationComplete) << r.message;
+    EXPECT_EQ(r.goalStatus, errt::GoalGenerator::Status::NoGoalExists);
+    EXPECT_EQ(r.selected, -1);
+    EXPECT_TRUE(r.candidates.empty());
+}
+
+TEST(ExplorationProblem, StartInRockOrUnknownIsInvalidStart)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const errt::Bounds &bounds = cave.world->bounds();
+    Eigen::Vector3d rock = Eigen::Vector3d::Constant(std::nan(""));
+    for (double x = bounds.min.x() + 0.5; x < bounds.max.x() && !rock.allFinite(); x += 1.0)
+        for (double y = bounds.min.y() + 0.5; y < bounds.max.y() && !rock.allFinite(); y += 1.0)
+        {
+            const Eigen::Vector3d p(x, y, bounds.min.z() + 1.5);
+            if (cave.world->state(p) == errt::VoxelState::Occupied)
+                rock = p;
+        }
+    ASSERT_TRUE(rock.allFinite());
+    const auto r =
+        problem.solve(cave.world->tree(), bounds, errt::ExplorationProblem::uavState(rock), testParameters(1));
+    EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
+    EXPECT_EQ(r.status, ob::PlannerStatus::INVALID_START);
+    EXPECT_NE(r.message.find("occupied"), std::string::npos) << r.message;
+
+    const Eigen::Vector3d outside = bounds.max + Eigen::Vector3d::Constant(1.0);
+    const auto o = problem.solve(cave.known, bounds, errt::ExplorationProblem::uavState(outside), testParameters(1));
+    EXPECT_EQ(o.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
+    EXPECT_NE(o.message.find("outside"), std::string::npos) << o.message;
+}
+
+TEST(ExplorationProblem, RejectsBadParametersByName)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const auto x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto expectNamed = [&](errt::ExplorationProblem::Parameters p, const std::string &name) {
+        try
+        {
+            problem.solve(cave.known, cave.world->bounds(), x0, p);
+            ADD_FAILURE() << name << " accepted";
+        }
+        catch (const errt::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+        }
+    };
+    auto p = testParameters(1);
+    p.nGoal = 0;
+    expectNamed(p, "n_goal");
+    p = testParameters(1);
+    p.iter = 0;
+    expectNamed(p, "iter");
+    p = testParameters(1);
+    p.kNu = std::nan("");
+    expectNamed(p, "K_nu");
+    p = testParameters(1);
+    p.thetaS = 4.0;
+    expectNamed(p, "theta_s");
+    p = testParameters(1);
+    p.qU[1] = -1.0;
+    expectNamed(p, "Q_u");
+    p = testParameters(1);
+    p.robotRadius = 0.0;
+    expectNamed(p, "robot_radius");
+    EXPECT_THROW(problem.solve(nullptr, cave.world->bounds(), x0, testParameters(1)), errt::Exception);
+}
+
+TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    auto p = testParameters(4);
+    p.planner = errt::ExplorationProblem::Planner::RRTstar;
+    const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), p);
+    ASSERT_EQ(r.candidates.size(), r.goals.size());
+    std::size_t reached = 0;
+    for (const auto &c : r.candidates)
+        reached += c.reached ? 1 : 0;
+    EXPECT_LE(reached, 1u);
+    if (r.outcome == errt::ExplorationProblem::Outcome::Selected)
+    {
+        EXPECT_EQ(reached, 1u);
+        EXPECT_EQ(r.path.front(), cave.start);
+        EXPECT_GT(r.evaluations[static_cast<std::size_t>(r.selected)].gain, 0u);
+    }
+    else
+        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate);
+}
+
+TEST(ExplorationProblem, ShippedMapIsThePaperCave)
+{
+    // tests/data/cave1_known30.bt (used by the `errt plan` tests) is exactly this map; set
+    // ERRT_WRITE_TEST_DATA=1 to rewrite it.
+    const Cave cave(1);
+    std::shared_ptr<octomap::OcTree> known = cave.world->partiallyKnown(0.3);
+    std::stringstream bytes;
+    ASSERT_TRUE(known->writeBinary(bytes));
+    const std::string file = std::string(ERRT_TEST_DATA_DIR) + "/cave1_known30.bt";
+    if (std::getenv("ERRT_WRITE_TEST_DATA") != nullptr)
+        std::ofstream(file, std::ios::binary) << bytes.str();
+    std::ifstream in(file, std::ios::binary);
+    ASSERT_TRUE(in) << file;
+    const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(shipped, bytes.str());
+    EXPECT_EQ(cave.start, Eigen::Vector3d(10.5, 17.5, 1.5));
+}
+
+TEST(ExplorationProblem, OneIterationStillReportsEveryGoal)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    auto p = testParameters(1);
+    p.iter = 1;
+    const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), p);
+    ASSERT_FALSE(r.goals.empty());
+    EXPECT_EQ(r.candidates.size(), r.goals.size());
+    EXPECT_EQ(r.evaluations.size(), r.goals.size());
+    if (r.outcome == errt::ExplorationProblem::Outcome::NoCandidate)
+    {
+        EXPECT_EQ(r.selected, -1);
+        EXPECT_TRUE(r.path.empty());
+        EXPECT_EQ(r.nmpcSolves, 0u);
+    }
+    else
+        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+}
