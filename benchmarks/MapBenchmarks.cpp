@@ -163,6 +163,31 @@ namespace
     }
     BENCHMARK(BM_RayTraversal)->Arg(0)->Arg(1);
 
+    /**
+     * Per-voxel throughput on long rays: the large world 30 % explored, rays of 10-30 m from known free points,
+     * unknown voxels not blocking (occupied ones still do), so rays run far through unknown space.
+     */
+    void BM_RayTraversalLong(benchmark::State &state)
+    {
+        errt::PlanningMap::Options o;
+        o.robotRadius = kRobotRadius;
+        const errt::PlanningMap map(errt::bench::largeWorldExplored(30), errt::bench::largeWorld().bounds(), o);
+        Rays rays = sensorRays(map, 30.0);
+        for (std::size_t i = 0; i < rays.to.size(); ++i)
+            rays.to[i] = rays.to[i].cwiseMax(map.bounds().min).cwiseMin(map.bounds().max);
+        std::size_t i = 0, cells = 0;
+        for (auto _ : state)
+        {
+            const errt::RayHit hit = map.castRay(rays.from[i], rays.to[i], false, true);
+            cells += hit.cellsVisited;
+            i = (i + 1) % rays.from.size();
+        }
+        state.counters["cells/s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsRate);
+        state.counters["cells/ray"] = static_cast<double>(cells) / state.iterations();
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_RayTraversalLong);
+
     void BM_OctoMapCastRay(benchmark::State &state)
     {
         const int which = static_cast<int>(state.range(0));

@@ -523,109 +523,111 @@ bool errt::PlanningMap::segmentHitsNeighbours(const Eigen::Vector3d &a, const Ei
 template <typename Visit>
 bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const
 {
-    // Amanatides-Woo traversal in grid units. The linear index is kept incrementally; `inside` says whether
-    // the voxel is in the grid (idx is meaningful only then).
-    int c[3] = {static_cast<int>(std::floor(u0.x())), static_cast<int>(std::floor(u0.y())),
-                static_cast<int>(std::floor(u0.z()))};
-    const int last[3] = {static_cast<int>(std::floor(u1.x())), static_cast<int>(std::floor(u1.y())),
-                         static_cast<int>(std::floor(u1.z()))};
-    const long long stride[3] = {1, dims_.x(), static_cast<long long>(dims_.x()) * dims_.y()};
-    auto insideCell = [&](const int *v) {
-        return v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[0] < dims_.x() && v[1] < dims_.y() && v[2] < dims_.z();
+    // Amanatides-Woo traversal in grid units, on scalars (the hot loop keeps everything in registers).
+    // visit(x, y, z, inside, linearIndex): `inside` says whether the voxel is in the grid (the index is
+    // meaningful only then).
+    int x = static_cast<int>(std::floor(u0.x())), y = static_cast<int>(std::floor(u0.y())),
+        z = static_cast<int>(std::floor(u0.z()));
+    const int lx = static_cast<int>(std::floor(u1.x())), ly = static_cast<int>(std::floor(u1.y())),
+              lz = static_cast<int>(std::floor(u1.z()));
+    const int nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+    const long long sy = nx, sz = static_cast<long long>(nx) * ny;
+    auto inside = [&](int vx, int vy, int vz) {
+        return vx >= 0 && vy >= 0 && vz >= 0 && vx < nx && vy < ny && vz < nz;
     };
-    auto linear = [&](const int *v) { return static_cast<std::size_t>(v[0] + stride[1] * v[1] + stride[2] * v[2]); };
+    auto linear = [&](int vx, int vy, int vz) { return static_cast<std::size_t>(vx + sy * vy + sz * vz); };
+    auto call = [&](int vx, int vy, int vz) {
+        const bool in = inside(vx, vy, vz);
+        return visit(vx, vy, vz, in, in ? linear(vx, vy, vz) : std::size_t{0});
+    };
     // A grid is a box: when both ends are inside, every voxel of the segment is (side voxels of ties too), and
     // the linear index can be carried along.
-    const bool allInside = insideCell(c) && insideCell(last);
-    std::size_t idx = allInside ? linear(c) : 0;
-    auto call = [&](const int *v) {
-        if (allInside)
-            return visit(Eigen::Vector3i(v[0], v[1], v[2]), true, linear(v));
-        const bool in = insideCell(v);
-        return visit(Eigen::Vector3i(v[0], v[1], v[2]), in, in ? linear(v) : std::size_t{0});
-    };
-    auto callCurrent = [&]() {
-        if (allInside)
-            return visit(Eigen::Vector3i(c[0], c[1], c[2]), true, idx);
-        return call(c);
-    };
-    if (call(c))
+    const bool allInside = inside(x, y, z) && inside(lx, ly, lz);
+    if (call(x, y, z))
         return true;
-    if (c[0] == last[0] && c[1] == last[1] && c[2] == last[2])
+    if (x == lx && y == ly && z == lz)
         return false;
-    int step[3];
-    double tMax[3], tDelta[3];
     const double inf = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 3; ++i)
-    {
-        const double d = u1[i] - u0[i];
-        if (d > 0)
+    const Eigen::Vector3d d = u1 - u0;
+    auto setup = [&](double di, double ui, int ci, int &stepI, double &tMaxI, double &tDeltaI) {
+        if (di > 0)
         {
-            step[i] = 1;
-            tDelta[i] = 1.0 / d;
-            tMax[i] = (c[i] + 1 - u0[i]) / d;
+            stepI = 1;
+            tDeltaI = 1.0 / di;
+            tMaxI = (ci + 1 - ui) / di;
         }
-        else if (d < 0)
+        else if (di < 0)
         {
-            step[i] = -1;
-            tDelta[i] = -1.0 / d;
-            tMax[i] = (c[i] - u0[i]) / d;
+            stepI = -1;
+            tDeltaI = -1.0 / di;
+            tMaxI = (ci - ui) / di;
         }
         else
         {
-            step[i] = 0;
-            tDelta[i] = tMax[i] = inf;
+            stepI = 0;
+            tDeltaI = tMaxI = inf;
         }
-    }
+    };
+    int stx, sty, stz;
+    double tx, ty, tz, dx, dy, dz;
+    setup(d.x(), u0.x(), x, stx, tx, dx);
+    setup(d.y(), u0.y(), y, sty, ty, dy);
+    setup(d.z(), u0.z(), z, stz, tz, dz);
+    const long long ix = stx, iy = sty * sy, iz = stz * sz;
+    long long idx = allInside ? static_cast<long long>(linear(x, y, z)) : 0;
     // Steps needed without ties: the traversal ends after at most this many voxels.
-    int remaining = std::abs(last[0] - c[0]) + std::abs(last[1] - c[1]) + std::abs(last[2] - c[2]);
+    int remaining = std::abs(lx - x) + std::abs(ly - y) + std::abs(lz - z);
     while (remaining > 0)
     {
-        int axis = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
-        const double t = tMax[axis];
+        const double t = std::min({tx, ty, tz});
         if (t > 1.0)
             break;
-        const int tied = (tMax[0] == t) + (tMax[1] == t) + (tMax[2] == t);
+        const bool bx = tx == t, by = ty == t, bz = tz == t;
+        const int tied = bx + by + bz;
         if (tied == 1)
         {
-            c[axis] += step[axis];
-            idx += static_cast<std::size_t>(step[axis] * stride[axis]);
-            tMax[axis] += tDelta[axis];
+            if (bx)
+            {
+                x += stx;
+                idx += ix;
+                tx += dx;
+            }
+            else if (by)
+            {
+                y += sty;
+                idx += iy;
+                ty += dy;
+            }
+            else
+            {
+                z += stz;
+                idx += iz;
+                tz += dz;
+            }
             --remaining;
         }
         else
         {
             // The segment passes exactly through an edge or corner: visit the voxels sharing it, then step
             // every tied axis.
-            int next[3] = {c[0], c[1], c[2]};
-            for (int i = 0; i < 3; ++i)
-                if (tMax[i] == t)
-                {
-                    next[i] += step[i];
-                    tMax[i] += tDelta[i];
-                }
-            for (int i = 0; i < 3; ++i)
-            {
-                if (next[i] == c[i])
-                    continue;
-                int side[3] = {c[0], c[1], c[2]};
-                side[i] = next[i];
-                if (call(side))
-                    return true;
-                if (tied == 3)
-                {
-                    int other[3] = {next[0], next[1], next[2]};
-                    other[i] = c[i];
-                    if (call(other))
-                        return true;
-                }
-            }
-            for (int i = 0; i < 3; ++i)
-                c[i] = next[i];
-            idx = allInside ? linear(c) : 0;
+            const int px = bx ? x + stx : x, py = by ? y + sty : y, pz = bz ? z + stz : z;
+            if ((bx && call(px, y, z)) || (by && call(x, py, z)) || (bz && call(x, y, pz)))
+                return true;
+            if (tied == 3 && (call(x, py, pz) || call(px, y, pz) || call(px, py, z)))
+                return true;
+            if (bx)
+                tx += dx;
+            if (by)
+                ty += dy;
+            if (bz)
+                tz += dz;
+            x = px;
+            y = py;
+            z = pz;
+            idx = allInside ? static_cast<long long>(linear(x, y, z)) : 0;
             remaining -= tied;
         }
-        if (callCurrent())
+        if (allInside ? visit(x, y, z, true, static_cast<std::size_t>(idx)) : call(x, y, z))
             return true;
     }
     return false;
@@ -639,7 +641,7 @@ bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vec
     // A blocked box closer than the radius to the segment is closer than the radius to some visited voxel,
     // which is then not safe and has that box among its neighbours.
     const bool hit = traverse((a - origin_) * inverseResolution_, (b - origin_) * inverseResolution_,
-                              [&](const Eigen::Vector3i &c, bool inside, std::size_t idx) {
+                              [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
                                   if (inside)
                                   {
                                       const std::uint8_t fl = flags_[idx];
@@ -650,7 +652,7 @@ bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vec
                                   }
                                   else if (unknownIsObstacle_)
                                       return true;
-                                  return segmentHitsNeighbours(a, b, c);
+                                  return segmentHitsNeighbours(a, b, Eigen::Vector3i(cx, cy, cz));
                               });
     return !hit;
 }
@@ -714,11 +716,12 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
     const Eigen::Vector3i last = u1.array().floor().cast<int>();
     const std::uint8_t unknown = static_cast<std::uint8_t>(VoxelState::Unknown);
     const std::uint8_t occupied = static_cast<std::uint8_t>(VoxelState::Occupied);
-    traverse(u0, u1, [&](const Eigen::Vector3i &v, bool inside, std::size_t idx) {
+    traverse(u0, u1, [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
         ++hit.cellsVisited;
         const std::uint8_t st = inside ? states_[idx] : unknown;
         if (st == occupied || (st == unknown && unknownBlocks))
         {
+            const Eigen::Vector3i v(cx, cy, cz);
             if (v == first || (v == last && !endVoxelBlocks))
                 return false;
             hit.blocked = true;

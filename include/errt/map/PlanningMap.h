@@ -207,8 +207,8 @@ namespace errt
         void buildSnapshot();
         void buildClearanceFlags();
         void dilateBlocked(std::vector<std::uint8_t> &mask) const;
-        /** Visit the voxels of the segment u0 -> u1 (grid units) until visit(voxel, inside, linearIndex) returns
-         * true; returns whether it did. */
+        /** Visit the voxels of the segment u0 -> u1 (grid units) until visit(x, y, z, inside, linearIndex)
+         * returns true; returns whether it did. */
         template <typename Visit>
         bool traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const;
         bool sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const;
