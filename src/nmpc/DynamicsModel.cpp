@@ -1,19 +1,13 @@
 #include <errt/nmpc/DynamicsModel.h>
 
+#include "ValidationMessages.h"
+
 #include <errt/Exception.h>
 
 #include <cmath>
 #include <sstream>
 
-namespace
-{
-    std::string num(double v)
-    {
-        std::ostringstream out;
-        out << v;
-        return out.str();
-    }
-}  // namespace
+using errt::detail::num;
 
 errt::DynamicsModel::SparsityPattern errt::DynamicsModel::getStepJacobianPattern() const
 {

@@ -1,26 +1,17 @@
 #include <errt/nmpc/NmpcOptions.h>
 
+#include "ValidationMessages.h"
+
 #include <errt/nmpc/DynamicsModel.h>
 
 #include <cmath>
 #include <sstream>
 
+using errt::detail::fail;
+using errt::detail::num;
+
 namespace
 {
-    std::string num(double v)
-    {
-        std::ostringstream out;
-        out << v;
-        return out.str();
-    }
-
-    bool fail(std::string *error, const std::string &message)
-    {
-        if (error != nullptr)
-            *error = message;
-        return false;
-    }
-
     bool allFinite(const Eigen::VectorXd &v, const std::string &name, std::string *error)
     {
         for (Eigen::Index i = 0; i < v.size(); ++i)

@@ -1,27 +1,15 @@
 #include <errt/nmpc/UavModel.h>
 
+#include "ValidationMessages.h"
+
 #include <errt/Exception.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-namespace
-{
-    std::string num(double v)
-    {
-        std::ostringstream out;
-        out << v;
-        return out.str();
-    }
-
-    bool fail(std::string *error, const std::string &message)
-    {
-        if (error != nullptr)
-            *error = message;
-        return false;
-    }
-}  // namespace
+using errt::detail::fail;
+using errt::detail::num;
 
 bool errt::UavModel::Parameters::isValid(std::string *error) const
 {
