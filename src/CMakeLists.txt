@@ -36,6 +36,7 @@ target_sources(errt PRIVATE
   # objectives
   objectives/ActuationObjective.cpp
   objectives/InformationGainObjective.cpp
+  # mission
 )
 
 target_include_directories(errt PUBLIC

@@ -75,6 +75,8 @@ foreach(case json rrtstar missing_map start_outside start_unknown)
             -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/PlanCliTest.cmake)
   set_tests_properties(cli_plan_${case} PROPERTIES TIMEOUT 120 LABELS cli)
 endforeach()
+# mission
+
 # cli
 
 # The installed-package consumer: configure, build and run tests/consumer against an install prefix.
