@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for setting up, building and running ERRT on Debian 12.
 #
-#   ./dev.sh run        install what is missing, build, run the main job (see README)
+#   ./dev.sh run [ARGS] install what is missing, build, run the main job: `errt explore` on the built-in cave
+#                       (extra ARGS go to `errt explore`, e.g. --seed 2)
 #   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
 #   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
 #   ./dev.sh deps       only install the Debian packages the project needs
@@ -58,6 +59,7 @@ run_consumer() {  # build tests/consumer against an installed copy of the packag
 }
 
 cmd=${1:-}
+[ $# -gt 0 ] && shift
 case "$cmd" in
   deps)
     install_deps
@@ -66,10 +68,9 @@ case "$cmd" in
     install_deps
     mkdir -p "$BUILD_DIR"
     configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF
+    # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out.
     out=${OUT_DIR:-results/cave}
-    mkdir -p "$out"
-    "$BUILD_DIR/src/cli/errt" world generate cave --seed 1 --out "$out/world.bt"
-    "$BUILD_DIR/src/cli/errt" world info "$out/world.bt"
+    "$BUILD_DIR/src/cli/errt" explore --world cave --tuning greedy --seed 1 --out "$out" "$@"
     ;;
   test)
     install_deps

@@ -11,6 +11,9 @@
 #include <errt/exploration/GoalGenerator.h>
 #include <errt/exploration/InformationGain.h>
 #include <errt/map/PlanningMap.h>
+#include <errt/nmpc/UavModel.h>
+#include <errt/planners/ExplorationEvaluator.h>
+#include <errt/planners/ExplorationProblem.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
 
@@ -27,6 +30,12 @@
 
 namespace
 {
+    double medianOf(std::vector<double> v)
+    {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    }
+
     constexpr double kRobotRadius = 0.4;
     constexpr int kExploredPercent = 30;
     constexpr double kSpacing = 0.75;
@@ -375,4 +384,96 @@ namespace
         state.counters["visible"] = static_cast<double>(visible) / state.iterations();
     }
     BENCHMARK(BM_DistinctPointsAllUnknownRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+    /**
+     * One exploration call (errt::ExplorationProblem::solve, ERRT) at the paper's configuration: 1500 iterations,
+     * 40 goals, n_p = 50, r_s = 6 m, on the paper cave 30 % explored, the robot at rest at the cave's start; seeds
+     * 1..10 in turn, default NMPC options (frontal solver, 2 threads). Counters: medians over the calls of the whole
+     * call and of its NMPC stage [ms], NMPC solves per call.
+     */
+    void BM_ExplorationCall(benchmark::State &state)
+    {
+        const errt::World &world = errt::bench::paperCaveWorld();
+        const auto &known = errt::bench::paperCaveExplored(30);
+        const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(*world.start());
+        errt::ExplorationProblem problem;
+        errt::ExplorationProblem::Parameters parameters;
+        std::vector<double> totals, nmpc;
+        double solves = 0.0;
+        std::uint64_t seed = 0;
+        for (auto _ : state)
+        {
+            parameters.seed = 1 + seed++ % 10;
+            const errt::ExplorationProblem::Result r = problem.solve(known, world.bounds(), x0, parameters);
+            benchmark::DoNotOptimize(r.selected);
+            totals.push_back(r.times.total);
+            nmpc.push_back(r.times.nmpc);
+            solves += static_cast<double>(r.nmpcSolves);
+        }
+        state.counters["call_median_ms"] = 1e3 * medianOf(totals);
+        state.counters["nmpc_median_ms"] = 1e3 * medianOf(nmpc);
+        state.counters["solves_per_call"] = totals.empty() ? 0.0 : solves / static_cast<double>(totals.size());
+    }
+    BENCHMARK(BM_ExplorationCall)->Iterations(20)->Unit(benchmark::kMillisecond);
+
+    /**
+     * The NMPC stage of the calls of BM_ExplorationCall (their candidates, seeds 1..10), evaluated again by an
+     * errt::ExplorationEvaluator with the paper's weights, for an A/B of the NMPC options in one run. Args: NMPC
+     * threads, linear solver (0 frontal, 1 MUMPS), pruning (0/1). Counters: median NMPC stage per call [ms], NMPC
+     * solves per call.
+     */
+    void BM_ExplorationNmpcStage(benchmark::State &state)
+    {
+        const errt::World &world = errt::bench::paperCaveWorld();
+        const auto &known = errt::bench::paperCaveExplored(30);
+        const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(*world.start());
+        static std::vector<std::vector<errt::Candidate>> calls;
+        if (calls.empty())
+        {
+            errt::ExplorationProblem problem;
+            errt::ExplorationProblem::Parameters parameters;
+            for (std::uint64_t seed = 1; seed <= 10; ++seed)
+            {
+                parameters.seed = seed;
+                calls.push_back(problem.solve(known, world.bounds(), x0, parameters).candidates);
+            }
+        }
+        errt::PlanningMap::Options mapOptions;
+        mapOptions.robotRadius = kRobotRadius;
+        const auto map = std::make_shared<const errt::PlanningMap>(known, world.bounds(), mapOptions);
+        const auto gain = std::make_shared<const errt::InformationGain>(
+            std::make_shared<const errt::SensorVisibility>(map, std::make_shared<const errt::LidarModel>(6.0)));
+        errt::NmpcOptions options;
+        options.threads = static_cast<unsigned int>(state.range(0));
+        options.linearSolver =
+            state.range(1) == 0 ? errt::NmpcOptions::LinearSolver::Frontal : errt::NmpcOptions::LinearSolver::Mumps;
+        auto solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), options);
+        errt::ExplorationEvaluator::Options evaluatorOptions;
+        evaluatorOptions.pruning = state.range(2) != 0;
+        errt::ExplorationEvaluator evaluator(gain, solver, x0, evaluatorOptions);
+        std::vector<double> times;
+        double solves = 0.0;
+        std::size_t k = 0;
+        for (auto _ : state)
+        {
+            std::vector<errt::Candidate> candidates = calls[k++ % calls.size()];
+            evaluator.evaluate(candidates);
+            benchmark::DoNotOptimize(evaluator.getSelected());
+            times.push_back(evaluator.getStageTimes().nmpc);
+            solves += static_cast<double>(evaluator.getSolveCount());
+        }
+        state.counters["nmpc_median_ms"] = 1e3 * medianOf(times);
+        state.counters["solves_per_call"] = times.empty() ? 0.0 : solves / static_cast<double>(times.size());
+        state.SetLabel(std::to_string(state.range(0)) + " thread(s), " + (state.range(1) == 0 ? "frontal" : "mumps") +
+                       (state.range(2) != 0 ? ", pruning" : ", full"));
+    }
+    BENCHMARK(BM_ExplorationNmpcStage)
+        ->ArgNames({"threads", "solver", "pruning"})
+        ->Args({2, 0, 1})
+        ->Args({1, 0, 1})
+        ->Args({1, 1, 1})
+        ->Args({2, 0, 0})
+        ->Args({1, 1, 0})
+        ->Iterations(20)
+        ->Unit(benchmark::kMillisecond);
 }  // namespace

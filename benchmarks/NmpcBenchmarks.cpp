@@ -83,9 +83,11 @@ namespace
         return shape == 0 ? "straight" : shape == 1 ? "turn90" : "climb";
     }
 
-    errt::NmpcOptions optionsFor(int formulation, int hessian)
+    errt::NmpcOptions optionsFor(int formulation, int hessian, int linearSolver = 0)
     {
         errt::NmpcOptions o;
+        o.linearSolver =
+            linearSolver == 0 ? errt::NmpcOptions::LinearSolver::Frontal : errt::NmpcOptions::LinearSolver::Mumps;
         o.formulation = formulation == 0 ? errt::NmpcOptions::Formulation::MultipleShooting
                                          : errt::NmpcOptions::Formulation::SingleShooting;
         o.hessian = hessian == 0   ? errt::NmpcOptions::Hessian::Exact
@@ -115,7 +117,8 @@ namespace
     void BM_NmpcColdSolve(benchmark::State &state)
     {
         auto model = std::make_shared<errt::UavModel>();
-        errt::NmpcSolver solver(model, optionsFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+        errt::NmpcSolver solver(model, optionsFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                                                  static_cast<int>(state.range(2))));
         const std::vector<Path> paths = cavePaths(40, 7);
         const Eigen::VectorXd x0 = model->restState(paths[0][0]);
         std::vector<double> times;
@@ -133,22 +136,26 @@ namespace
         state.SetLabel(std::string(state.range(0) == 0 ? "multiple-shooting" : "single-shooting") + ", " +
                        (state.range(1) == 0   ? "exact"
                         : state.range(1) == 1 ? "gauss-newton"
-                                              : "l-bfgs"));
+                                              : "l-bfgs") +
+                       (state.range(2) == 0 ? ", frontal" : ", mumps"));
     }
     BENCHMARK(BM_NmpcColdSolve)
-        ->ArgNames({"formulation", "hessian"})
-        ->Args({0, 0})
-        ->Args({0, 1})
-        ->Args({0, 2})
-        ->Args({1, 0})
-        ->Args({1, 1})
+        ->ArgNames({"formulation", "hessian", "solver"})
+        ->Args({0, 0, 0})
+        ->Args({0, 0, 1})
+        ->Args({0, 1, 0})
+        ->Args({0, 1, 1})
+        ->Args({0, 2, 0})
+        ->Args({1, 0, 0})
+        ->Args({1, 0, 1})
+        ->Args({1, 1, 0})
         ->Unit(benchmark::kMillisecond);
 
     /** Cold and warm (from the path's own previous solution) solves of straight, turning and climbing paths. */
     void BM_NmpcShapes(benchmark::State &state)
     {
         auto model = std::make_shared<errt::UavModel>();
-        errt::NmpcSolver solver(model);
+        errt::NmpcSolver solver(model, optionsFor(0, 0, static_cast<int>(state.range(2))));
         const Path path = shapedPath(static_cast<int>(state.range(0)));
         const bool warm = state.range(1) != 0;
         const Eigen::VectorXd x0 = model->restState(path[0]);
@@ -164,11 +171,12 @@ namespace
             failures += s.succeeded() ? 0 : 1;
         }
         report(state, times, iterations, failures);
-        state.SetLabel(std::string(shapeName(static_cast<int>(state.range(0)))) + (warm ? ", warm" : ", cold"));
+        state.SetLabel(std::string(shapeName(static_cast<int>(state.range(0)))) + (warm ? ", warm" : ", cold") +
+                       (state.range(2) == 0 ? ", frontal" : ", mumps"));
     }
     BENCHMARK(BM_NmpcShapes)
-        ->ArgNames({"shape", "warm"})
-        ->ArgsProduct({{0, 1, 2}, {0, 1}})
+        ->ArgNames({"shape", "warm", "solver"})
+        ->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}})
         ->Unit(benchmark::kMillisecond);
 
     /**
@@ -180,7 +188,7 @@ namespace
     void BM_Nmpc40Candidates(benchmark::State &state)
     {
         auto model = std::make_shared<errt::UavModel>();
-        errt::NmpcSolver solver(model);
+        errt::NmpcSolver solver(model, optionsFor(0, 0, static_cast<int>(state.range(1))));
         const std::vector<Path> paths = cavePaths(40, 7);
         const Eigen::VectorXd x0 = model->restState(paths[0][0]);
         const int mode = static_cast<int>(state.range(0));
@@ -209,7 +217,13 @@ namespace
             }
         }
         report(state, times, iterations, failures);
-        state.SetLabel(mode == 0 ? "cold" : mode == 1 ? "warm from previous candidate" : "warm from own solution");
+        state.SetLabel(std::string(mode == 0   ? "cold"
+                                   : mode == 1 ? "warm from previous candidate"
+                                               : "warm from own solution") +
+                       (state.range(1) == 0 ? ", frontal" : ", mumps"));
     }
-    BENCHMARK(BM_Nmpc40Candidates)->ArgName("mode")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+    BENCHMARK(BM_Nmpc40Candidates)
+        ->ArgNames({"mode", "solver"})
+        ->ArgsProduct({{0, 1, 2}, {0, 1}})
+        ->Unit(benchmark::kMillisecond);
 }  // namespace

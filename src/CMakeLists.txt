@@ -12,6 +12,7 @@ target_sources(errt PRIVATE
   # world
   world/CaveGenerator.cpp
   world/CaveOptions.cpp
+  world/MeshImporter.cpp
   world/OcTreeFile.cpp
   world/VoxelCounts.cpp
   world/VoxelGrid.cpp
@@ -33,19 +34,38 @@ target_sources(errt PRIVATE
   nmpc/SingleShootingProblem.cpp
   nmpc/NmpcTnlp.cpp
   nmpc/NmpcSolver.cpp
+  nmpc/FrontalLdlt.cpp
+  nmpc/IpoptLinearSolver.cpp
   # objectives
   objectives/ActuationObjective.cpp
   objectives/InformationGainObjective.cpp
+  objectives/ExplorationObjective.cpp
   # mission
+  mission/WorldIndex.cpp
+  mission/DiscoverableSpace.cpp
+  mission/DiscoverySimulator.cpp
+  mission/PathFollower.cpp
+  mission/VehicleSimulator.cpp
+  mission/MissionOptions.cpp
+  mission/MissionSummary.cpp
+  mission/ExplorationMission.cpp
 )
 
 target_include_directories(errt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planners/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# assimp reads mesh worlds (world/MeshImporter.cpp) and is private: no public header includes it. Consumers of
+# the shared library need nothing of it; a static library's link interface names assimp::assimp, so then the
+# installed package finds it too (errtPrivateDependencies.cmake, included by errtDependencies.cmake).
+find_package(assimp 5 CONFIG REQUIRED)
 target_link_libraries(errt
   PUBLIC errt::ompl errt::octomap Eigen3::Eigen Boost::boost
-  PRIVATE PkgConfig::ERRT_IPOPT $<BUILD_INTERFACE:errt_build_options>)
+  PRIVATE PkgConfig::ERRT_IPOPT assimp::assimp $<BUILD_INTERFACE:errt_build_options>)
+if(NOT BUILD_SHARED_LIBS)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake "find_dependency(assimp 5 CONFIG)\n")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/errt)
+endif()
 set_target_properties(errt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME errt)
 target_compile_features(errt PUBLIC cxx_std_17)

@@ -8,6 +8,8 @@ find_dependency(octomap CONFIG)
 find_dependency(ompl 1.5 CONFIG)
 find_dependency(PkgConfig)
 pkg_check_modules(ERRT_IPOPT REQUIRED QUIET IMPORTED_TARGET GLOBAL ipopt)
+# Private dependencies that a static errt's consumers must link as well (written only for a static build).
+include("${CMAKE_CURRENT_LIST_DIR}/errtPrivateDependencies.cmake" OPTIONAL)
 
 # OMPL 1.5 exports variables only: wrap them in an imported target.
 if(NOT TARGET errt::ompl)

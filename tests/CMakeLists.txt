@@ -20,13 +20,16 @@ errt_add_test(test_world
   unit/world/CaveGeneratorTest.cpp
   unit/world/WorldIoTest.cpp
   unit/world/WorldTest.cpp
+  unit/world/MeshImporterTest.cpp
 )
+target_compile_definitions(test_world PRIVATE ERRT_TEST_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes")
 # `errt world ...` end to end: each case runs the built errt executable (tests/cli/WorldCliTest.cmake).
 foreach(case generate_info determinism help info_missing info_corrupt info_truncated bad_resolution
-        unwritable_output)
+        unwritable_output import_room import_bad_input)
   add_test(NAME cli_world_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_world_${case}
-            -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/WorldCliTest.cmake)
+            -DMESHES=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/WorldCliTest.cmake)
   set_tests_properties(cli_world_${case} PROPERTIES TIMEOUT 120 LABELS cli)
 endforeach()
 # sensor and exploration
@@ -46,6 +49,7 @@ errt_add_test(test_nmpc
   unit/nmpc/NmpcProblemTest.cpp
   unit/nmpc/NmpcSolverTest.cpp
   unit/nmpc/ActuationObjectiveTest.cpp
+  unit/nmpc/FrontalLdltTest.cpp
 )
 # The derivative tests reach the solver-independent NLP classes in src/nmpc.
 target_include_directories(test_nmpc PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -63,19 +67,38 @@ errt_add_test(test_planners
   unit/planners/TrajectoryImproverTest.cpp
   unit/planners/GenericPlannerTest.cpp
   unit/planners/MultiGoalPlannerTest.cpp
+  unit/planners/ERRTParametersTest.cpp
 )
 errt_add_test(test_exploration_planner
   unit/planners/ExplorationPlannerTest.cpp
+  unit/planners/ExplorationObjectiveTest.cpp
 )
 target_compile_definitions(test_exploration_planner PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # `errt plan` end to end on the shipped partial cave map (tests/cli/PlanCliTest.cmake).
-foreach(case json rrtstar missing_map start_outside start_unknown)
+foreach(case json rrtstar missing_map start_outside start_unknown config_preset config_file config_unknown_key
+             config_out_of_range config_wrong_type)
   add_test(NAME cli_plan_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DMAP=${CMAKE_CURRENT_SOURCE_DIR}/data/cave1_known30.bt
-            -DCASE=${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/PlanCliTest.cmake)
+            -DCASE=${case} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_plan_${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/PlanCliTest.cmake)
   set_tests_properties(cli_plan_${case} PROPERTIES TIMEOUT 120 LABELS cli)
 endforeach()
 # mission
+errt_add_test(test_mission_sim
+  unit/mission/DiscoveryTest.cpp
+  unit/mission/VehicleTest.cpp
+)
+errt_add_test(test_mission
+  unit/mission/ExplorationMissionTest.cpp
+)
+# `errt explore` end to end on tests/data/two_rooms.bt (tests/cli/ExploreCliTest.cmake).
+foreach(case complete pictures missing_world corrupt_world start_in_obstacle start_outside bad_tuning)
+  add_test(NAME cli_explore_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_explore_${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/ExploreCliTest.cmake)
+  set_tests_properties(cli_explore_${case} PROPERTIES TIMEOUT 300 LABELS cli)
+endforeach()
 
 # cli
 

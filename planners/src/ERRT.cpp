@@ -1,4 +1,5 @@
 #include <errt/Exception.h>
+#include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/TrajectoryImprover.h>
@@ -12,6 +13,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace ob = ompl::base;
@@ -32,53 +34,251 @@ namespace
         out << std::setprecision(10) << v;
         return out.str();
     }
+
+    std::string vectorString(const Eigen::Vector3d &v)
+    {
+        std::ostringstream out;
+        out << std::setprecision(10) << v.x() << " " << v.y() << " " << v.z();
+        return out.str();
+    }
+
+    /** "a b c" or "a" (all three); throws std::invalid_argument (OMPL's "bad value" signal) otherwise. */
+    Eigen::Vector3d parseVector(const std::string &name, const std::string &text)
+    {
+        std::istringstream in(text);
+        std::vector<double> values;
+        std::string token;
+        while (in >> token)
+        {
+            std::size_t used = 0;
+            double v = 0.0;
+            try
+            {
+                v = std::stod(token, &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            if (used != token.size())
+                throw std::invalid_argument("parameter '" + name + "': '" + token + "' is not a number");
+            values.push_back(v);
+        }
+        if (values.size() == 1)
+            return Eigen::Vector3d::Constant(values[0]);
+        if (values.size() == 3)
+            return Eigen::Vector3d(values[0], values[1], values[2]);
+        throw std::invalid_argument("parameter '" + name + "' needs 3 numbers or one, got '" + text + "'");
+    }
 }  // namespace
+
+template <typename T>
+void errt::ERRT::declareExplorationParam(const std::string &name, T ExplorationParameters::*member,
+                                         const std::string &range)
+{
+    // OMPL's setParam() reports std::invalid_argument as a failed set (returns false, logs the message).
+    params_.declareParam<T>(
+        name,
+        [this, member](T value) {
+            try
+            {
+                updateExploration([&](ExplorationParameters &p) { p.*member = value; });
+            }
+            catch (const Exception &e)
+            {
+                throw std::invalid_argument(e.what());
+            }
+        },
+        [this, member] { return exploration_.*member; });
+    params_[name].setRangeSuggestion(range);
+}
+
+void errt::ERRT::declareVectorParam(const std::string &name, Eigen::Vector3d ExplorationParameters::*member,
+                                    const std::string &range)
+{
+    params_.declareParam<std::string>(
+        name,
+        [this, member, name](const std::string &text) {
+            const Eigen::Vector3d v = parseVector(name, text);
+            try
+            {
+                updateExploration([&](ExplorationParameters &p) { p.*member = v; });
+            }
+            catch (const Exception &e)
+            {
+                throw std::invalid_argument(e.what());
+            }
+        },
+        [this, member] { return vectorString(exploration_.*member); });
+    params_[name].setRangeSuggestion(range);
+}
 
 errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si)
 {
     setName("ERRT");
     bestCostProgress_.store(std::numeric_limits<double>::quiet_NaN());
-    declareParam<unsigned int>("iterations", this, &ERRT::setIterations, &ERRT::getIterations, "1:1:100000000");
-    declareParam<double>("interpolation_spacing", this, &ERRT::setInterpolationSpacing, &ERRT::getInterpolationSpacing,
-                         "0.01:0.01:100.");
+    gainProgress_.store(std::numeric_limits<double>::quiet_NaN());
+    using P = ExplorationParameters;
+    // Table I (paper) first, then the practical parameters; each range is the validation interval.
+    declareExplorationParam<std::size_t>("n_goal", &P::nGoal, "1:1:10000");
+    declareExplorationParam<double>("r_s", &P::rS, "0.1:0.1:1000.");
+    declareExplorationParam<double>("theta_s", &P::thetaS, "0.01:0.01:3.14");
+    declareExplorationParam<double>("l_s", &P::lS, "0.:0.01:10.");
+    declareExplorationParam<double>("K_d", &P::kD, "0.:0.1:1000000.");
+    declareExplorationParam<double>("K_nu", &P::kNu, "0.:0.1:1000000.");
+    declareVectorParam("Q_u", &P::qU, "0.:0.1:1000000.");
+    declareVectorParam("Q_du", &P::qDu, "0.:0.1:1000000.");
+    declareExplorationParam<unsigned int>("iter", &P::iter, "1:1:100000000");
+    declareExplorationParam<double>("g_res", &P::gRes, "0.:0.05:10.");
+    declareExplorationParam<double>("K_a", &P::kA, "0.:0.1:1000000.");
+    declareExplorationParam<unsigned int>("n_p", &P::nP, "1:1:1000");
+    declareExplorationParam<unsigned int>("iterations", &P::iter, "1:1:100000000");
+    declareExplorationParam<double>("interpolation_spacing", &P::interpolationSpacing, "0.01:0.01:100.");
+    declareExplorationParam<double>("robot_radius", &P::robotRadius, "0.01:0.01:10.");
+    declareExplorationParam<double>("goal_radius", &P::goalRadius, "0.01:0.01:100.");
+    declareExplorationParam<std::uint64_t>("seed", &P::seed, "1:1:4294967295");
+    declareExplorationParam<bool>("pruning", &P::pruning, "0,1");
+    declareExplorationParam<bool>("local_box", &P::localBox, "0,1");
+    declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");
+    declareExplorationParam<double>("min_goal_distance", &P::minGoalDistance, "0.:0.1:1000.");
     // These replace RRT*'s properties of the same names: they read atomics only.
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(progressIterations_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostProgress_.load()); });
     addPlannerProgressProperty("goals reached INTEGER", [this] { return std::to_string(goalsReached_.load()); });
+    addPlannerProgressProperty("information gain REAL", [this] { return realString(gainProgress_.load()); });
 }
 
 errt::ERRT::~ERRT() = default;
 
+void errt::ERRT::updateExploration(const std::function<void(ExplorationParameters &)> &change)
+{
+    ExplorationParameters p = exploration_;
+    change(p);
+    const std::string error = p.validate();
+    if (!error.empty())
+        throw Exception("ERRT: " + error);
+    exploration_ = p;
+}
+
 void errt::ERRT::setIterations(unsigned int iterations)
 {
-    if (iterations == 0)
-        throw Exception("ERRT: parameter 'iterations' is 0; it must be >= 1");
-    iterationLimit_ = iterations;
+    updateExploration([&](ExplorationParameters &p) { p.iter = iterations; });
 }
 
 void errt::ERRT::setInterpolationSpacing(double spacing)
 {
-    if (!std::isfinite(spacing) || spacing <= 0.0)
-        throw Exception("ERRT: parameter 'interpolation_spacing' is " + std::to_string(spacing) +
-                        "; it must be finite and > 0");
-    interpolationSpacing_ = spacing;
+    updateExploration([&](ExplorationParameters &p) { p.interpolationSpacing = spacing; });
+}
+
+void errt::ERRT::setExplorationParameters(const ExplorationParameters &parameters)
+{
+    updateExploration([&](ExplorationParameters &p) { p = parameters; });
+    setRange(parameters.range);
+}
+
+errt::ExplorationParameters errt::ERRT::getExplorationParameters() const
+{
+    ExplorationParameters p = exploration_;
+    if (getRange() > 0.0)
+        p.range = getRange();
+    return p;
 }
 
 void errt::ERRT::setCandidateEvaluator(CandidateEvaluator evaluator)
 {
+    if (!evaluator)
+    {
+        evaluator_ = nullptr;
+        return;
+    }
+    evaluator_ = [evaluator = std::move(evaluator)](std::vector<Candidate> &c,
+                                                    const ob::PlannerTerminationCondition &) { evaluator(c); };
+}
+
+void errt::ERRT::setTerminableEvaluator(TerminableEvaluator evaluator)
+{
     evaluator_ = std::move(evaluator);
 }
 
-void errt::ERRT::evaluateCandidates(std::vector<Candidate> &candidates)
+bool errt::ERRT::wasInterrupted() const
+{
+    return std::any_of(candidates_.begin(), candidates_.end(), [](const Candidate &c) { return c.interrupted; });
+}
+
+void errt::ERRT::evaluateCandidates(std::vector<Candidate> &candidates, const ob::PlannerTerminationCondition &ptc)
 {
     if (evaluator_)
     {
-        evaluator_(candidates);
+        evaluator_(candidates, ptc);
+        return;
+    }
+    if (std::dynamic_pointer_cast<ExplorationObjective>(opt_))
+    {
+        evaluateWithObjective(candidates, ptc);
         return;
     }
     for (Candidate &c : candidates)
-        if (c.reached)
+        if (c.reached && c.path)
             c.cost = c.length;
+}
+
+void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
+                                       const ob::PlannerTerminationCondition &ptc) const
+{
+    const auto &objective = static_cast<const ExplorationObjective &>(*opt_);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Gains and lower bounds of every improved candidate, then the NMPC in (bound, index) order: the same rule,
+    // and so the same selection, as ExplorationEvaluator with pruning.
+    std::vector<std::size_t> order;
+    std::vector<ExplorationObjective::Terms> terms(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+        Candidate &c = candidates[i];
+        if (!c.reached || !c.path || c.path->getStateCount() == 0)
+        {
+            c.cost = nan;
+            continue;
+        }
+        terms[i] = objective.boundTerms(*c.path);
+        c.informationGain = static_cast<double>(terms[i].gain);
+        if (terms[i].gain == 0)
+        {
+            c.cost = nan;  // sees nothing new: not an exploration candidate
+            continue;
+        }
+        c.cost = std::numeric_limits<double>::infinity();  // pruned unless solved below
+        order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const double la = terms[a].lowerBound(), lb = terms[b].lowerBound();
+        return la < lb || (la == lb && a < b);
+    });
+    double best = std::numeric_limits<double>::infinity();
+    bool solvedAny = false;
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        const std::size_t i = order[k];
+        if (terms[i].lowerBound() > best)
+            break;
+        if (solvedAny && ptc())
+        {
+            for (std::size_t r = k; r < order.size(); ++r)
+            {
+                candidates[order[r]].cost = nan;
+                candidates[order[r]].interrupted = true;
+            }
+            break;
+        }
+        objective.solveActuation(*candidates[i].path, terms[i]);
+        if (!std::isfinite(terms[i].actuation) || terms[i].actuation < 0.0)
+        {
+            candidates[i].cost = nan;
+            continue;
+        }
+        solvedAny = true;
+        candidates[i].cost = terms[i].total;
+        best = std::min(best, terms[i].total);
+    }
 }
 
 void errt::ERRT::resetResults()
@@ -89,6 +289,7 @@ void errt::ERRT::resetResults()
     outcome_ = Outcome::None;
     times_ = StageTimes{};
     goalsReached_.store(0);
+    gainProgress_.store(std::numeric_limits<double>::quiet_NaN());
 }
 
 void errt::ERRT::clear()
@@ -116,11 +317,12 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
     // RRT* evaluates the condition once per iteration, before counting it: stop after iterationLimit_ of them.
     // The progress atomics are refreshed there, on the planning thread.
     const unsigned int first = iterations_;
-    const ob::PlannerTerminationCondition budget([this, first] {
+    const unsigned int limit = exploration_.iter;
+    const ob::PlannerTerminationCondition budget([this, first, limit] {
         progressIterations_.store(iterations_);
         if (bestGoalMotion_ != nullptr)
             bestCostProgress_.store(bestCost_.value());
-        return iterations_ - first >= iterationLimit_;
+        return iterations_ - first >= limit;
     });
     const ob::PlannerStatus status = og::RRTstar::solve(ob::plannerOrTerminationCondition(ptc, budget));
     progressIterations_.store(iterations_);
@@ -142,17 +344,17 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
     }
 
     ompl::time::point stage = ompl::time::now();
-    extractCandidates(*multi);
+    extractCandidates(*multi, ptc);
     times_.improvement = secondsSince(stage);
 
     stage = ompl::time::now();
     if (goalsReached_.load() > 0)
-        evaluateCandidates(candidates_);
+        evaluateCandidates(candidates_, ptc);
     for (std::size_t i = 0; i < candidates_.size(); ++i)
     {
         const Candidate &c = candidates_[i];
-        if (!c.reached || std::isnan(c.cost))
-            continue;
+        if (!c.reached || !c.path || std::isnan(c.cost))
+            continue;  // unreached, unimproved (interrupted) or excluded
         if (selected_ < 0 || c.cost < candidates_[static_cast<std::size_t>(selected_)].cost)
             selected_ = static_cast<int>(i);
     }
@@ -161,9 +363,10 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
 
     if (selected_ < 0)
     {
-        OMPL_INFORM("%s: no candidate among %zu goals (%u reached)", getName().c_str(), multi->getGoalCount(),
-                    goalsReached_.load());
-        outcome_ = Outcome::NoGoalReached;
+        const bool interrupted = wasInterrupted();
+        OMPL_INFORM("%s: no candidate among %zu goals (%u reached%s)", getName().c_str(), multi->getGoalCount(),
+                    goalsReached_.load(), interrupted ? ", evaluation interrupted by the termination condition" : "");
+        outcome_ = interrupted ? Outcome::Interrupted : Outcome::NoGoalReached;
         if (status != ob::PlannerStatus::EXACT_SOLUTION)
             return status;
         // Goals were reached but the evaluator excluded them all: RRT*'s exact path is not a selection.
@@ -173,6 +376,7 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
 
     const Candidate &best = candidates_[static_cast<std::size_t>(selected_)];
     bestCostProgress_.store(best.cost);
+    gainProgress_.store(best.informationGain);
     pdef_->clearSolutionPaths();
     ob::PlannerSolution solution(std::make_shared<og::PathGeometric>(*best.path));
     solution.setPlannerName(getName());
@@ -184,12 +388,13 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
-void errt::ERRT::extractCandidates(const MultiGoalRegion &goals)
+void errt::ERRT::extractCandidates(const MultiGoalRegion &goals, const ob::PlannerTerminationCondition &ptc)
 {
     const std::size_t n = goals.getGoalCount();
     candidates_.assign(n, Candidate{});
     candidateMotions_.assign(n, nullptr);
-    const TrajectoryImprover improver(si_, interpolationSpacing_);
+    const TrajectoryImprover improver(si_, exploration_.interpolationSpacing);
+    bool improvedAny = false;
     Motion probe(si_);
     std::vector<Motion *> inside;
     unsigned int reached = 0;
@@ -217,8 +422,14 @@ void errt::ERRT::extractCandidates(const MultiGoalRegion &goals)
         c.treePath = std::make_shared<og::PathGeometric>(si_);
         for (const ob::State *s : chain)
             c.treePath->append(s);
+        if (improvedAny && ptc())
+        {
+            c.interrupted = true;  // reached, tree path kept, not improved: no candidate path
+            continue;
+        }
         c.path = std::make_shared<og::PathGeometric>(improver.improve(chain, goals.getGoal(i), &c.goalConnected));
         c.length = c.path->length();
+        improvedAny = true;
     }
     si_->freeState(probe.state);
     goalsReached_.store(reached);

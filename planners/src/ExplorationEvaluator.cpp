@@ -137,30 +137,53 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates)
     });
     times_.selection += secondsSince(stage);
 
-    // Stage 3: NMPC in bound order; with pruning, stop once the next bound is strictly above the best total.
+    // Stage 3: NMPC in bound order; with pruning, stop once the next bound is strictly above the best total. The
+    // solver's parallelism p (NmpcSolver::getParallelism) sets the rounds: the next p candidates whose bounds do not
+    // exceed the best total of the earlier rounds are solved at once. Every solve is from the default start, so a
+    // candidate's J_a does not depend on the rounds, and which candidates are solved depends only on p.
     stage = ompl::time::now();
     double best = std::numeric_limits<double>::infinity();
-    for (const std::size_t k : order)
+    const std::size_t width = std::max(1u, solver_->getParallelism());
+    std::size_t next = 0;
+    std::vector<std::size_t> round;
+    std::vector<const std::vector<Eigen::Vector3d> *> paths;
+    while (next < order.size())
     {
-        const std::size_t i = reached[k];
-        Evaluation &e = evaluations_[i];
-        if (options_.pruning && e.lowerBound > best)
-            break;  // the bounds are sorted: every later candidate is above the best too
-        solver_->clearWarmStart();
-        const NmpcSummary summary = solver_->solve(points[k], state_);
-        ++solves_;
-        e.nmpcStatus = summary.status;
-        if (!std::isfinite(summary.actuationCost) || summary.actuationCost < 0.0)
+        round.clear();
+        paths.clear();
+        while (round.size() < width && next < order.size())
         {
-            e.state = State::Failed;
-            candidates[i].cost = nan;
-            continue;
+            if (options_.pruning && evaluations_[reached[order[next]]].lowerBound > best)
+            {
+                next = order.size();  // the bounds are sorted: every later candidate is above the best too
+                break;
+            }
+            round.push_back(order[next]);
+            paths.push_back(&points[order[next]]);
+            ++next;
         }
-        e.state = State::Solved;
-        e.actuation = summary.actuationCost;
-        e.total = e.lowerBound + options_.actuationWeight * e.actuation;
-        candidates[i].cost = e.total;
-        best = std::min(best, e.total);
+        if (round.empty())
+            break;
+        const std::vector<NmpcSummary> summaries = solver_->solveAll(paths, state_);
+        solves_ += summaries.size();
+        for (std::size_t r = 0; r < round.size(); ++r)
+        {
+            const std::size_t i = reached[round[r]];
+            const NmpcSummary &summary = summaries[r];
+            Evaluation &e = evaluations_[i];
+            e.nmpcStatus = summary.status;
+            if (!std::isfinite(summary.actuationCost) || summary.actuationCost < 0.0)
+            {
+                e.state = State::Failed;
+                candidates[i].cost = nan;
+                continue;
+            }
+            e.state = State::Solved;
+            e.actuation = summary.actuationCost;
+            e.total = e.lowerBound + options_.actuationWeight * e.actuation;
+            candidates[i].cost = e.total;
+            best = std::min(best, e.total);
+        }
     }
     times_.nmpc = secondsSince(stage);
 

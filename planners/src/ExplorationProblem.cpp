@@ -5,6 +5,7 @@
 #include <errt/map/StatePosition.h>
 #include <errt/map/VoxelMotionValidator.h>
 #include <errt/nmpc/UavModel.h>
+#include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
@@ -36,23 +37,6 @@ namespace
         return ompl::time::seconds(ompl::time::now() - start);
     }
 
-    std::string bad(const char *name, double value, const char *bound)
-    {
-        std::ostringstream out;
-        out << "ExplorationProblem: parameter '" << name << "' is " << value << "; it must be " << bound;
-        return out.str();
-    }
-
-    bool finiteNonNegative(double v)
-    {
-        return std::isfinite(v) && v >= 0.0;
-    }
-
-    bool finitePositive(double v)
-    {
-        return std::isfinite(v) && v > 0.0;
-    }
-
     /** The path's points at most @p spacing apart: for each segment a -> b, a + j spacing (strictly before b), b. */
     std::shared_ptr<og::PathGeometric> interpolated(const og::PathGeometric &path, double spacing)
     {
@@ -80,50 +64,6 @@ namespace
     }
 }  // namespace
 
-std::string errt::ExplorationProblem::Parameters::validate() const
-{
-    if (nGoal == 0)
-        return "ExplorationProblem: parameter 'n_goal' is 0; it must be >= 1";
-    if (!finitePositive(rS))
-        return bad("r_s", rS, "finite and > 0");
-    if (!(thetaS > 0.0 && thetaS < 3.14159265358979323846))
-        return bad("theta_s", thetaS, "in (0, pi) radians");
-    if (!finiteNonNegative(lS))
-        return bad("l_s", lS, "finite and >= 0");
-    if (!finiteNonNegative(kD))
-        return bad("K_d", kD, "finite and >= 0");
-    if (!finiteNonNegative(kNu))
-        return bad("K_nu", kNu, "finite and >= 0");
-    if (!finiteNonNegative(kA))
-        return bad("K_a", kA, "finite and >= 0");
-    for (int i = 0; i < 3; ++i)
-    {
-        if (!finiteNonNegative(qU[i]))
-            return bad("Q_u", qU[i], "finite and >= 0 on each diagonal entry");
-        if (!finiteNonNegative(qDu[i]))
-            return bad("Q_du", qDu[i], "finite and >= 0 on each diagonal entry");
-        if (qU[i] + qDu[i] <= 0.0)
-            return bad("Q_u + Q_du", qU[i] + qDu[i], "> 0 on each diagonal entry");
-    }
-    if (iter == 0)
-        return "ExplorationProblem: parameter 'iter' is 0; it must be >= 1";
-    if (!finiteNonNegative(gRes))
-        return bad("g_res", gRes, "finite and >= 0 (0 = the octree's resolution)");
-    if (nP == 0)
-        return "ExplorationProblem: parameter 'n_p' is 0; it must be >= 1";
-    if (!finitePositive(robotRadius))
-        return bad("robot_radius", robotRadius, "finite and > 0");
-    if (!finitePositive(range))
-        return bad("range", range, "finite and > 0");
-    if (!finitePositive(goalRadius))
-        return bad("goal_radius", goalRadius, "finite and > 0");
-    if (!finitePositive(interpolationSpacing))
-        return bad("interpolation_spacing", interpolationSpacing, "finite and > 0");
-    if (seed == 0 || seed > 0xffffffffULL)
-        return "ExplorationProblem: parameter 'seed' is " + std::to_string(seed) + "; it must be in [1, 2^32 - 1]";
-    return {};
-}
-
 errt::ExplorationProblem::ExplorationProblem() = default;
 errt::ExplorationProblem::~ExplorationProblem() = default;
 
@@ -137,12 +77,13 @@ Eigen::VectorXd errt::ExplorationProblem::uavState(const Eigen::Vector3d &positi
 
 errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr<const octomap::OcTree> tree,
                                                                  const Bounds &bounds, const Eigen::VectorXd &state,
-                                                                 const Parameters &parameters)
+                                                                 const Parameters &parameters,
+                                                                 const ob::PlannerTerminationCondition &ptc)
 {
     const ompl::time::point start = ompl::time::now();
     const std::string error = parameters.validate();
     if (!error.empty())
-        throw Exception(error);
+        throw Exception("ExplorationProblem: " + error);
     if (!tree)
         throw Exception("ExplorationProblem: the map is null");
     if (!bounds.isValid())
@@ -212,9 +153,13 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
     const auto visibility = std::make_shared<const SensorVisibility>(map, lidar);
     GoalGenerator::Options goalOptions;
     goalOptions.goalCount = parameters.nGoal;
+    goalOptions.minRobotDistance = parameters.minGoalDistance;
+    goalOptions.useLocalBox = parameters.localBox;
+    goalOptions.localBoxHalfExtent = parameters.localBoxHalfExtent;
     const GoalGenerator generator(visibility, goalOptions);
     const GoalGenerator::Result goals = generator.generate(robot, parameters.seed);
     result.goalStatus = goals.status;
+    result.goalFallback = goals.usedFallback;
     result.goals = goals.goals;
     result.times.goals = secondsSince(stage);
     if (goals.status == GoalGenerator::Status::NoGoalExists)
@@ -229,7 +174,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
     {
         result.outcome = Outcome::NoCandidate;
         result.status = ob::PlannerStatus::INVALID_GOAL;
-        result.message = "no goal: every viewpoint is too close to the robot";
+        result.message = "no goal: every viewpoint is closer to the robot than min_goal_distance";
         result.times.total = secondsSince(start);
         return result;
     }
@@ -259,19 +204,26 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
     evaluatorOptions.gainWeight = parameters.kNu;
     evaluatorOptions.actuationWeight = parameters.kA;
     evaluatorOptions.pruning = parameters.pruning;
-    ExplorationEvaluator evaluator(std::make_shared<const InformationGain>(visibility), solver_, state,
-                                   evaluatorOptions);
+    const auto gain = std::make_shared<const InformationGain>(visibility);
+    ExplorationEvaluator evaluator(gain, solver_, state, evaluatorOptions);
+    // The tree runs on K_d * length; the evaluator's totals are this objective's path-level totals.
+    pdef->setOptimizationObjective(
+        std::make_shared<ExplorationObjective>(si, gain, solver_, state, parameters.kD, parameters.kNu, parameters.kA));
 
     if (parameters.planner == Planner::ERRT)
     {
         auto planner = std::make_shared<ERRT>(si);
-        planner->setIterations(parameters.iter);
-        planner->setRange(parameters.range);
-        planner->setInterpolationSpacing(parameters.interpolationSpacing);
-        planner->setCandidateEvaluator(evaluator.candidateEvaluator());
+        planner->setExplorationParameters(parameters);
+        planner->setCandidateEvaluator([&evaluator](std::vector<Candidate> &candidates) {
+            evaluator.evaluate(candidates);
+            const auto &evaluations = evaluator.getEvaluations();
+            for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
+                if (candidates[i].reached && candidates[i].path)
+                    candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
+        });
         planner->setProblemDefinition(pdef);
         planner->setup();
-        result.status = planner->solve(ob::plannerNonTerminatingCondition());
+        result.status = planner->solve(ptc);
         result.times.tree = planner->getStageTimes().tree;
         result.times.improve = planner->getStageTimes().improvement;
         result.candidates = planner->getCandidates();
@@ -291,8 +243,8 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         const unsigned int iterations = parameters.iter;
         const og::RRTstar *p = planner.get();
         stage = ompl::time::now();
-        result.status = planner->solve(
-            ob::PlannerTerminationCondition([p, iterations] { return p->numIterations() >= iterations; }));
+        result.status = planner->solve(ob::plannerOrTerminationCondition(
+            ptc, ob::PlannerTerminationCondition([p, iterations] { return p->numIterations() >= iterations; })));
         result.times.tree = secondsSince(stage);
         stage = ompl::time::now();
         result.candidates.assign(goals.goals.size(), Candidate{});
@@ -315,6 +267,9 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         result.times.improve = secondsSince(stage);
         evaluator.evaluate(result.candidates);
         result.selected = evaluator.getSelected();
+        for (std::size_t i = 0; i < result.candidates.size(); ++i)
+            if (result.candidates[i].reached)
+                result.candidates[i].informationGain = static_cast<double>(evaluator.getEvaluations()[i].gain);
     }
     if (result.outcome != Outcome::InvalidStart)
     {

@@ -10,9 +10,31 @@ add_executable(errt_cli
   NmpcCommand.cpp
   NmpcConfig.cpp
   PlanCommand.cpp
+  PlannerConfig.cpp
+  YamlFields.cpp
+  WorldSource.cpp
+  MissionConfig.cpp
+  MissionOutputs.cpp
+  ExploreCommand.cpp
 )
 set_target_properties(errt_cli PROPERTIES OUTPUT_NAME errt)
 target_link_libraries(errt_cli PRIVATE errt::errt nlohmann_json::nlohmann_json CLI11::CLI11 yaml-cpp errt_build_options)
 # `errt plan` reads maps through the library's validated OctoMap reader (src/world/OcTreeFile.h).
 target_include_directories(errt_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 install(TARGETS errt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The planner presets (planners/config/*.yaml) embedded into a generated header, so that
+# `--config greedy|conservative` works from any directory; the files are also installed (planners/CMakeLists.txt).
+set(ERRT_PRESET_DIR ${PROJECT_SOURCE_DIR}/planners/config)
+file(READ ${ERRT_PRESET_DIR}/greedy.yaml ERRT_PRESET_GREEDY)
+file(READ ${ERRT_PRESET_DIR}/conservative.yaml ERRT_PRESET_CONSERVATIVE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${ERRT_PRESET_DIR}/greedy.yaml ${ERRT_PRESET_DIR}/conservative.yaml)
+configure_file(PlannerPresets.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/PlannerPresets.h @ONLY)
+target_include_directories(errt_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The mission pictures are drawn by plot_mission.py (Debian's python3 + matplotlib): found next to the sources in
+# the build tree, or in share/errt/scripts once installed.
+install(PROGRAMS plot_mission.py DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/scripts)
+target_compile_definitions(errt_cli PRIVATE ERRT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  ERRT_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/scripts")

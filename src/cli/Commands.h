@@ -15,4 +15,6 @@ namespace errt::cli
 
     /** @brief Register `errt plan` (one exploration planning call on a known map). */
     void registerPlanCommand(CLI::App &app);
+    /** @brief Register `errt explore` (an exploration mission in simulation). */
+    void registerExploreCommand(CLI::App &app);
 }  // namespace errt::cli

@@ -2,6 +2,7 @@
 
 #include "CliError.h"
 #include "Commands.h"
+#include "PlannerConfig.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -30,7 +31,13 @@ namespace
         unsigned int iterations{1500};
         std::uint64_t seed{1};
         std::string planner{"errt"};
+        std::string config;
         bool json{false};
+        // The options given on the command line override the configuration file.
+        const CLI::Option *goalsOption{nullptr};
+        const CLI::Option *iterationsOption{nullptr};
+        const CLI::Option *seedOption{nullptr};
+        const CLI::Option *plannerOption{nullptr};
     };
 
     nlohmann::json number(double v)
@@ -86,11 +93,26 @@ namespace
         }
 
         errt::ExplorationProblem::Parameters p;
-        p.nGoal = args.goals;
-        p.iter = args.iterations;
-        p.seed = args.seed;
-        p.planner = args.planner == "rrtstar" ? errt::ExplorationProblem::Planner::RRTstar
-                                              : errt::ExplorationProblem::Planner::ERRT;
+        if (!args.config.empty())
+        {
+            try
+            {
+                errt::cli::loadPlannerConfig(args.config, p);
+            }
+            catch (const errt::cli::CliError &e)
+            {
+                throw errt::cli::CliError(std::string("--config: ") + e.what());
+            }
+        }
+        if (args.config.empty() || args.goalsOption->count() > 0)
+            p.nGoal = args.goals;
+        if (args.config.empty() || args.iterationsOption->count() > 0)
+            p.iter = args.iterations;
+        if (args.config.empty() || args.seedOption->count() > 0)
+            p.seed = args.seed;
+        if (args.config.empty() || args.plannerOption->count() > 0)
+            p.planner = args.planner == "rrtstar" ? errt::ExplorationProblem::Planner::RRTstar
+                                                  : errt::ExplorationProblem::Planner::ERRT;
         const std::string invalid = p.validate();
         errt::cli::require(invalid.empty(), invalid);
 
@@ -114,7 +136,13 @@ namespace
         nlohmann::json j;
         j["status"] = errt::toString(r.outcome);
         j["message"] = r.message;
-        j["planner"] = args.planner;
+        j["planner"] = p.planner == errt::ExplorationProblem::Planner::RRTstar ? "rrtstar" : "errt";
+        j["config"] = args.config.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.config);
+        j["parameters"] = {
+            {"n_goal", p.nGoal},  {"r_s", p.rS},          {"theta_s_deg", p.thetaS * 180.0 / 3.14159265358979323846},
+            {"K_d", p.kD},        {"K_nu", p.kNu},        {"K_a", p.kA},
+            {"Q_u", point(p.qU)}, {"Q_du", point(p.qDu)}, {"iter", p.iter},
+            {"n_p", p.nP},        {"seed", p.seed}};
         j["time_s"] = r.times.total;
         j["stages"] = {{"goals_s", r.times.goals}, {"tree_s", r.times.tree}, {"improve_s", r.times.improve},
                        {"gain_s", r.times.gain},   {"nmpc_s", r.times.nmpc}, {"select_s", r.times.select}};
@@ -160,16 +188,21 @@ void errt::cli::registerPlanCommand(CLI::App &app)
     cmd->add_option("--map", args->map, "Known map: OctoMap .bt or .ot (absent voxels are unknown)")->required();
     cmd->add_option("--start", args->start, "Robot position X Y Z (at rest)")->expected(3)->required();
     cmd->add_option("--bounds", args->bounds, "XMIN YMIN ZMIN XMAX YMAX ZMAX (default: the map's extent)")->expected(6);
-    cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--iterations", args->iterations, "iter: tree iterations")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", args->seed, "Random seed (>= 1)")->capture_default_str()->check(CLI::PositiveNumber);
-    cmd->add_option("--planner", args->planner, "errt, or rrtstar (OMPL's RRT* toward the same goals)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"errt", "rrtstar"}));
+    cmd->add_option("--config", args->config,
+                    "Planner parameters: a YAML file (Table I keys) or a preset: greedy, conservative; the options "
+                    "below override it");
+    args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
+                            ->capture_default_str()
+                            ->check(CLI::PositiveNumber);
+    args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations")
+                                 ->capture_default_str()
+                                 ->check(CLI::PositiveNumber);
+    args->seedOption =
+        cmd->add_option("--seed", args->seed, "Random seed (>= 1)")->capture_default_str()->check(CLI::PositiveNumber);
+    args->plannerOption =
+        cmd->add_option("--planner", args->planner, "errt, or rrtstar (OMPL's RRT* toward the same goals)")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"errt", "rrtstar"}));
     cmd->add_flag("--json", args->json, "Print machine-readable JSON");
     cmd->callback([args] { run(*args); });
 }

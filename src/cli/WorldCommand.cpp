@@ -1,4 +1,4 @@
-// `errt world generate cave` and `errt world info`: ground-truth worlds as OctoMap files.
+// `errt world generate cave`, `errt world import` and `errt world info`: ground-truth worlds as OctoMap files.
 
 #include "CliError.h"
 #include "Commands.h"
@@ -6,6 +6,7 @@
 #include <errt/Exception.h>
 #include <errt/world/CaveGenerator.h>
 #include <errt/world/CaveOptions.h>
+#include <errt/world/MeshImporter.h>
 #include <errt/world/World.h>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +39,18 @@ namespace
     struct InfoArgs
     {
         std::string file;
+        bool json{false};
+    };
+
+    struct ImportArgs
+    {
+        std::string mesh;
+        std::string out;
+        double resolution{0.0};
+        std::vector<double> start;
+        double scale{1.0};
+        int padding{1};
+        std::uint64_t maxVoxels{errt::MeshImporter::Options().maxVoxels};
         bool json{false};
     };
 
@@ -76,28 +89,20 @@ namespace
         }
     }
 
-    void info(const InfoArgs &args)
+    // The summary `errt world info` prints; @p mesh adds what a mesh import read.
+    void printWorld(const std::string &file, const errt::World &world, bool json,
+                    const errt::MeshImporter::Report *mesh = nullptr)
     {
-        std::optional<errt::World> loaded;
-        try
-        {
-            loaded.emplace(errt::World::load(args.file));
-        }
-        catch (const errt::Exception &e)
-        {
-            throw errt::cli::CliError(e.what());
-        }
-        const errt::World &world = *loaded;
         // Report the file as it is: voxels unknown in it are counted as unknown (the world treats them as solid).
         const errt::VoxelCounts &c = world.counts();
         const std::uint64_t unknown = world.filledUnknownVoxels();
         const std::uint64_t occupied = c.occupied - unknown;
         const errt::Bounds &b = world.bounds();
         const Eigen::Vector3d size = b.size();
-        if (args.json)
+        if (json)
         {
             nlohmann::json j;
-            j["file"] = args.file;
+            j["file"] = file;
             j["description"] = world.description();
             j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
             j["size"] = {size.x(), size.y(), size.z()};
@@ -108,10 +113,19 @@ namespace
                 j["start"] = {world.start()->x(), world.start()->y(), world.start()->z()};
             else
                 j["start"] = nullptr;
+            if (mesh)
+                j["mesh"] = {{"source", mesh->source},
+                             {"meshes", mesh->meshes},
+                             {"triangles", mesh->triangles},
+                             {"degenerate_triangles", mesh->degenerateTriangles},
+                             {"other_primitives", mesh->otherPrimitives},
+                             {"surface_voxels", mesh->surfaceVoxels},
+                             {"blocked_faces", mesh->blockedFaces},
+                             {"reaches_border", mesh->reachesBorder}};
             std::cout << j.dump(2) << std::endl;
             return;
         }
-        std::cout << "file:        " << args.file << "\n";
+        std::cout << "file:        " << file << "\n";
         if (!world.description().empty())
             std::cout << "description: " << world.description() << "\n";
         std::cout << "bounds:      [" << b.min.x() << ", " << b.max.x() << "] x [" << b.min.y() << ", " << b.max.y()
@@ -123,12 +137,59 @@ namespace
                   << unknown << " unknown" << (unknown > 0 ? " (treated as solid)" : "") << "\n";
         std::cout << "start:       " << (world.start() ? point(*world.start()) : std::string("not recorded"))
                   << std::endl;
+        if (mesh)
+            std::cout << "mesh:        " << mesh->source << ": " << mesh->triangles << " triangles ("
+                      << mesh->degenerateTriangles << " degenerate dropped), " << mesh->surfaceVoxels
+                      << " surface voxels, free space "
+                      << (mesh->reachesBorder ? "reaches the box border (open mesh or start outside it)"
+                                              : "enclosed by the mesh")
+                      << std::endl;
+    }
+
+    void info(const InfoArgs &args)
+    {
+        std::optional<errt::World> loaded;
+        try
+        {
+            loaded.emplace(errt::World::load(args.file));
+        }
+        catch (const errt::Exception &e)
+        {
+            throw errt::cli::CliError(e.what());
+        }
+        printWorld(args.file, *loaded, args.json);
+    }
+
+    void importMesh(const ImportArgs &args)
+    {
+        errt::MeshImporter::Options options;
+        options.resolution = args.resolution;
+        options.scale = args.scale;
+        options.padding = args.padding;
+        options.maxVoxels = args.maxVoxels;
+        if (!args.start.empty())
+            options.start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);
+        errt::MeshImporter::Report report;
+        std::optional<errt::World> imported;
+        try
+        {
+            imported.emplace(errt::MeshImporter::import(args.mesh, options, &report));
+            imported->save(args.out);
+        }
+        catch (const errt::Exception &e)
+        {
+            throw errt::cli::CliError(e.what());
+        }
+        if (!args.json)
+            std::cout << "wrote " << args.out << "\n";
+        printWorld(args.out, *imported, args.json, &report);
     }
 }  // namespace
 
 void errt::cli::registerWorldCommand(CLI::App &app)
 {
-    CLI::App *world = app.add_subcommand("world", "Generate and inspect ground-truth worlds (OctoMap .bt/.ot files)");
+    CLI::App *world =
+        app.add_subcommand("world", "Generate, import and inspect ground-truth worlds (OctoMap .bt/.ot files)");
     world->require_subcommand(1);
 
     CLI::App *generate = world->add_subcommand("generate", "Generate a ground-truth world");
@@ -156,4 +217,26 @@ void errt::cli::registerWorldCommand(CLI::App &app)
     infoCmd->add_option("file", infoArgs->file, "World file (.bt or .ot)")->required();
     infoCmd->add_flag("--json", infoArgs->json, "Print machine-readable JSON");
     infoCmd->callback([infoArgs] { info(*infoArgs); });
+
+    auto importArgs = std::make_shared<ImportArgs>();
+    CLI::App *importCmd = world->add_subcommand(
+        "import",
+        "Voxelise a triangle mesh (.stl, .obj, .dae, .ply, ... as assimp reads them) into a world file: free space "
+        "is what a flood fill from the start reaches without crossing the surface (see docs/worlds.md)");
+    importCmd->add_option("mesh", importArgs->mesh, "Mesh file")->required();
+    importCmd->add_option("--resolution", importArgs->resolution, "Voxel edge in metres")->required();
+    importCmd
+        ->add_option("--start", importArgs->start,
+                     "Free point X Y Z (metres) to fill from (default: the largest region the mesh encloses)")
+        ->expected(3);
+    importCmd->add_option("--scale", importArgs->scale, "Factor from the file's units to metres, e.g. 0.001 for mm")
+        ->capture_default_str();
+    importCmd->add_option("--padding", importArgs->padding, "Voxels added around the mesh's bounding box")
+        ->capture_default_str();
+    importCmd->add_option("--max-voxels", importArgs->maxVoxels, "Largest grid the import may allocate")
+        ->capture_default_str();
+    importCmd->add_option("--out", importArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")
+        ->required();
+    importCmd->add_flag("--json", importArgs->json, "Print the summary as JSON");
+    importCmd->callback([importArgs] { importMesh(*importArgs); });
 }

@@ -18,6 +18,7 @@ int main(int argc, char **argv)
     errt::cli::registerWorldCommand(app);
     errt::cli::registerNmpcCommand(app);
     errt::cli::registerPlanCommand(app);
+    errt::cli::registerExploreCommand(app);
 
     try
     {

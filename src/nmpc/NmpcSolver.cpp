@@ -4,6 +4,7 @@
 
 #include "MultipleShootingProblem.h"
 #include "SingleShootingProblem.h"
+#include "IpoptLinearSolver.h"
 #include "NmpcTnlp.h"
 
 #include <IpIpoptApplication.hpp>
@@ -12,7 +13,12 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -147,8 +153,9 @@ public:
         const bool rebuild =
             !problem_ || options.horizon != o.horizon || options.formulation != o.formulation ||
             options.hessian != o.hessian || options.sampleTime != o.sampleTime ||
-            !same(options.stateWeights, o.stateWeights) || !same(options.inputWeights, o.inputWeights) ||
-            !same(options.inputRateWeights, o.inputRateWeights) || !same(options.inputReference, o.inputReference) ||
+            options.linearSolver != o.linearSolver || !same(options.stateWeights, o.stateWeights) ||
+            !same(options.inputWeights, o.inputWeights) || !same(options.inputRateWeights, o.inputRateWeights) ||
+            !same(options.inputReference, o.inputReference) ||
             !same(options.getPreviousInput(), o.getPreviousInput()) ||
             !same(options.inputLowerBounds, o.inputLowerBounds) || !same(options.inputUpperBounds, o.inputUpperBounds);
         const bool sameStructure = problem_ && options.horizon == options_.horizon;
@@ -170,7 +177,7 @@ public:
     }
 
     NmpcSummary solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0,
-                      const std::vector<Eigen::VectorXd> *guess)
+                      const std::vector<Eigen::VectorXd> *guess, bool fromDefaultStart = false)
     {
         const auto start = std::chrono::steady_clock::now();
         validate(path, x0, guess);
@@ -186,7 +193,8 @@ public:
             initial.resize(n, last);
             summary.warmStarted = true;
         }
-        else if (options_.initialGuess == NmpcOptions::InitialGuess::Previous && previousInputs_.size() == n)
+        else if (!fromDefaultStart && options_.initialGuess == NmpcOptions::InitialGuess::Previous &&
+                 previousInputs_.size() == n)
         {
             initial = previousInputs_;
             summary.warmStarted = true;
@@ -212,7 +220,10 @@ public:
         Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
         try
         {
-            const std::lock_guard<std::mutex> lock(mumpsMutex());
+            // Only MUMPS needs the process-wide lock; the frontal solver is reentrant (docs/nmpc.md, Threads).
+            std::unique_lock<std::mutex> lock(mumpsMutex(), std::defer_lock);
+            if (options_.linearSolver == NmpcOptions::LinearSolver::Mumps)
+                lock.lock();
             status = optimized_ ? app_->ReOptimizeTNLP(tnlp_) : app_->OptimizeTNLP(tnlp_);
             optimized_ = true;
         }
@@ -258,7 +269,7 @@ public:
             if (summary.succeeded())
                 summary.status = Status::NumericalError;
         }
-        if (summary.succeeded())
+        if (summary.succeeded() && !fromDefaultStart)
             previousInputs_ = summary.inputs;
         summary.solveTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!summary.succeeded())
@@ -268,12 +279,68 @@ public:
 
     ~Impl()
     {
+        helpers_.clear();  // joins the helper threads (each destroys its own solver)
         const std::lock_guard<std::mutex> lock(mumpsMutex());
         app_ = nullptr;
         tnlp_ = nullptr;
     }
 
+    std::vector<NmpcSummary> solveAll(const std::vector<const std::vector<Eigen::Vector3d> *> &paths,
+                                      const Eigen::VectorXd &x0)
+    {
+        for (std::size_t i = 0; i < paths.size(); ++i)
+        {
+            if (paths[i] == nullptr)
+                throw Exception("NmpcSolver: path " + std::to_string(i) + " of solveAll() is null");
+            validate(*paths[i], x0, nullptr);
+        }
+        std::vector<NmpcSummary> results(paths.size());
+        const unsigned int threads = parallelism();
+        if (threads <= 1 || paths.size() <= 1)
+        {
+            for (std::size_t i = 0; i < paths.size(); ++i)
+                results[i] = solve(*paths[i], x0, nullptr, true);
+            return results;
+        }
+        const std::size_t helpers = std::min<std::size_t>(threads - 1, paths.size() - 1);
+        while (helpers_.size() < helpers)
+            helpers_.push_back(std::make_unique<Helper>(model_));
+        std::atomic<std::size_t> next{0};
+        auto work = [&](Impl &impl) {
+            for (std::size_t i = next++; i < paths.size(); i = next++)
+                results[i] = impl.solve(*paths[i], x0, nullptr, true);
+        };
+        for (std::size_t h = 0; h < helpers; ++h)
+            helpers_[h]->start(options_, work);
+        std::exception_ptr error;
+        try
+        {
+            work(*this);
+        }
+        catch (...)
+        {
+            error = std::current_exception();
+        }
+        for (std::size_t h = 0; h < helpers; ++h)
+        {
+            std::exception_ptr e = helpers_[h]->wait();
+            if (e && !error)
+                error = e;
+        }
+        if (error)
+            std::rethrow_exception(error);
+        return results;
+    }
+
     void clearWarmStart() { previousInputs_.clear(); }
+
+    unsigned int parallelism() const
+    {
+        if (options_.linearSolver != NmpcOptions::LinearSolver::Frontal)
+            return 1;
+        const unsigned int hardware = std::max(1u, std::thread::hardware_concurrency());
+        return std::max(1u, std::min(options_.threads, hardware));
+    }
 
     const std::shared_ptr<const DynamicsModel> &model() const { return model_; }
     const NmpcOptions &options() const { return options_; }
@@ -316,10 +383,28 @@ private:
         ok &= opts->SetStringValue("hessian_approximation",
                                    o.hessian == NmpcOptions::Hessian::LimitedMemory ? "limited-memory" : "exact");
         ok &= opts->SetStringValue("mu_strategy", o.adaptiveBarrier ? "adaptive" : "monotone");
-        ok &= opts->SetStringValue("linear_solver", "mumps");
-        // Measured on this problem (docs/nmpc.md): a smaller MUMPS workspace margin (Ipopt enlarges it when
-        // MUMPS asks) and no forced iterative refinement step save about 20 % per iteration.
-        ok &= opts->SetIntegerValue("mumps_mem_percent", 5);
+        if (o.linearSolver == NmpcOptions::LinearSolver::Frontal)
+        {
+            if (!detail::registerFrontalSolverWithIpopt())
+                throw Exception(
+                    "NmpcSolver: this Ipopt cannot take the frontal linear solver (no linear solver "
+                    "loader); use NmpcOptions::LinearSolver::Mumps");
+            // Ipopt's MA27 interface with errt's FrontalLdlt behind it (src/nmpc/IpoptLinearSolver.h). The sizes
+            // estimated by the analysis are used as they are (Ipopt enlarges them when asked).
+            ok &= opts->SetStringValue("linear_solver", "ma27");
+            ok &= opts->SetStringValue("linear_system_scaling", "none");
+            ok &= opts->SetNumericValue("ma27_la_init_factor", 1.0);
+            ok &= opts->SetNumericValue("ma27_liw_init_factor", 1.0);
+        }
+        else
+        {
+            ok &= opts->SetStringValue("linear_solver", "mumps");
+            // Measured on this problem (docs/nmpc.md): a smaller MUMPS workspace margin (Ipopt enlarges it when
+            // MUMPS asks) saves about 20 % per iteration.
+            ok &= opts->SetIntegerValue("mumps_mem_percent", 5);
+        }
+        // No forced iterative refinement step (measured: 12 % per iteration); Ipopt still refines when the
+        // residual asks for it.
         ok &= opts->SetIntegerValue("min_refinement_steps", 0);
         for (const auto &[name, value] : o.ipoptOptions)
             ok &= setIpoptOption(name, value);
@@ -357,7 +442,95 @@ private:
         return true;
     }
 
+    /**
+     * A helper solver on its own persistent thread: the solver is created, used and destroyed on that thread
+     * (Ipopt 3.11 tags its objects from a thread-local counter, so an application must stay on one thread).
+     */
+    class Helper
+    {
+    public:
+        explicit Helper(std::shared_ptr<const DynamicsModel> model)
+        {
+            thread_ = std::thread([this, model = std::move(model)] { run(model); });
+        }
+
+        ~Helper()
+        {
+            {
+                const std::lock_guard<std::mutex> lock(mutex_);
+                stop_ = true;
+            }
+            wake_.notify_all();
+            thread_.join();
+        }
+
+        /** Run @p work on the helper's solver (with @p options) on the helper thread. */
+        void start(const NmpcOptions &options, std::function<void(Impl &)> work)
+        {
+            {
+                const std::lock_guard<std::mutex> lock(mutex_);
+                options_ = options;
+                work_ = std::move(work);
+                busy_ = true;
+                error_ = nullptr;
+            }
+            wake_.notify_all();
+        }
+
+        /** Wait for the work given to start(); its exception, if any. */
+        std::exception_ptr wait()
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            done_.wait(lock, [this] { return !busy_; });
+            return error_;
+        }
+
+    private:
+        void run(const std::shared_ptr<const DynamicsModel> &model)
+        {
+            std::unique_ptr<Impl> impl;
+            std::unique_lock<std::mutex> lock(mutex_);
+            while (true)
+            {
+                wake_.wait(lock, [this] { return stop_ || busy_; });
+                if (stop_)
+                    break;
+                const NmpcOptions options = options_;
+                std::function<void(Impl &)> work = std::move(work_);
+                lock.unlock();
+                std::exception_ptr error;
+                try
+                {
+                    if (!impl)
+                        impl = std::make_unique<Impl>(model, options);
+                    else
+                        impl->setOptions(options);  // rebuilds only what changed
+                    work(*impl);
+                }
+                catch (...)
+                {
+                    error = std::current_exception();
+                }
+                lock.lock();
+                error_ = error;
+                busy_ = false;
+                done_.notify_all();
+            }
+            lock.unlock();
+            impl.reset();
+        }
+
+        std::thread thread_;
+        std::mutex mutex_;
+        std::condition_variable wake_, done_;
+        bool stop_{false}, busy_{false};
+        NmpcOptions options_;
+        std::function<void(Impl &)> work_;
+        std::exception_ptr error_;
+    };
+
     std::shared_ptr<const DynamicsModel> model_;
+    std::vector<std::unique_ptr<Helper>> helpers_;
     NmpcOptions options_;
     std::unique_ptr<detail::NmpcProblem> problem_;
     Ipopt::SmartPtr<detail::NmpcTnlp> tnlp_;
@@ -397,6 +570,17 @@ errt::NmpcSummary errt::NmpcSolver::solve(const std::vector<Eigen::Vector3d> &pa
                                           const std::vector<Eigen::VectorXd> &initialInputs)
 {
     return impl_->solve(path, x0, &initialInputs);
+}
+
+std::vector<errt::NmpcSummary> errt::NmpcSolver::solveAll(
+    const std::vector<const std::vector<Eigen::Vector3d> *> &paths, const Eigen::VectorXd &x0)
+{
+    return impl_->solveAll(paths, x0);
+}
+
+unsigned int errt::NmpcSolver::getParallelism() const
+{
+    return impl_->parallelism();
 }
 
 void errt::NmpcSolver::clearWarmStart()

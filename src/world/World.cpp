@@ -248,3 +248,45 @@ std::shared_ptr<octomap::OcTree> errt::World::knownAround(const Eigen::Vector3d 
             }
     return out.toOcTree();
 }
+
+errt::World errt::World::pooled(double resolution) const
+{
+    if (!(std::isfinite(resolution) && resolution > 0.0))
+        throw Exception("World::pooled: resolution " + std::to_string(resolution) + " must be finite and > 0");
+    const VoxelGrid fine = toGrid();
+    const Eigen::Vector3d lo = (fine.origin() / resolution).array().floor().matrix() * resolution;
+    const Eigen::Vector3d fineMax = fine.origin() + fine.dims().cast<double>() * fine.resolution();
+    const Eigen::Vector3d hiCount = ((fineMax - lo) / resolution).array().ceil().matrix();
+    if (hiCount.prod() > 2147483647.0)
+        throw Exception("World::pooled: resolution " + std::to_string(resolution) + " gives more than 2^31 voxels");
+    const Eigen::Vector3i dims = hiCount.cast<int>();
+    VoxelGrid coarse(lo, resolution, dims, VoxelState::Free);
+    const double r0 = fine.resolution();
+    const double eps = 1e-9 * r0;
+    for (int z = 0; z < dims.z(); ++z)
+        for (int y = 0; y < dims.y(); ++y)
+            for (int x = 0; x < dims.x(); ++x)
+            {
+                const Eigen::Vector3i v(x, y, z);
+                const Eigen::Vector3d boxLo = lo + v.cast<double>() * resolution;
+                const Eigen::Vector3d boxHi = boxLo + Eigen::Vector3d::Constant(resolution);
+                // Fine voxels overlapping the open box (boxLo, boxHi).
+                const Eigen::Vector3i a = ((boxLo - fine.origin()).array() / r0 + eps / r0).floor().cast<int>().matrix();
+                const Eigen::Vector3i b = ((boxHi - fine.origin()).array() / r0 - eps / r0).ceil().cast<int>().matrix() -
+                                          Eigen::Vector3i::Ones();
+                bool occupied = false;
+                for (int k = a.z(); k <= b.z() && !occupied; ++k)
+                    for (int j = a.y(); j <= b.y() && !occupied; ++j)
+                        for (int i = a.x(); i <= b.x() && !occupied; ++i)
+                            occupied = fine.state(Eigen::Vector3i(i, j, k)) != VoxelState::Free;
+                if (occupied)
+                    coarse.setState(v, VoxelState::Occupied);
+            }
+    std::optional<Eigen::Vector3d> start = start_;
+    if (start && coarse.state(coarse.indexOf(*start)) != VoxelState::Free)
+        throw Exception("World::pooled: at resolution " + std::to_string(resolution) + " the start " +
+                        formatPoint(*start) + " lies in an occupied voxel");
+    std::ostringstream description;
+    description << description_ << (description_.empty() ? "" : ", ") << "pooled to " << resolution << " m";
+    return fromGrid(coarse, start, description.str());
+}

@@ -1,12 +1,18 @@
 # Runs one case of the `errt plan` command-line tests on tests/data/cave1_known30.bt (the paper cave, seed 1,
 # 30 % explored from its start (10.5, 17.5, 1.5); written by ExplorationProblem.ShippedMapIsThePaperCave).
-#   cmake -DERRT=<errt executable> -DMAP=<.bt> -DCASE=<name> -P PlanCliTest.cmake
+#   cmake -DERRT=<errt executable> -DMAP=<.bt> -DCASE=<name> -DWORK=<scratch dir> -P PlanCliTest.cmake
 # A case fails with FATAL_ERROR; bad input must give a non-zero exit and exactly one line on stderr.
+# The command runs in WORK (so the built-in presets are shown to work away from the source tree).
 cmake_minimum_required(VERSION 3.25)
+
+if(NOT WORK)
+  set(WORK "${CMAKE_CURRENT_BINARY_DIR}")
+endif()
+file(MAKE_DIRECTORY "${WORK}")
 
 function(run expected)
   execute_process(COMMAND "${ERRT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-    TIMEOUT 120)
+    WORKING_DIRECTORY "${WORK}" TIMEOUT 120)
   set(OUT "${out}" PARENT_SCOPE)
   set(ERR "${err}" PARENT_SCOPE)
   if(expected STREQUAL "ok")
@@ -61,6 +67,20 @@ function(check_plan planner)
   endif()
 endfunction()
 
+# expect_json(<expected> <path...>): the JSON value at <path> of the last output.
+function(expect_json expected)
+  string(JSON value GET "${OUT}" ${ARGN})
+  if(NOT value STREQUAL "${expected}")
+    message(FATAL_ERROR "JSON ${ARGN} is '${value}', expected '${expected}'")
+  endif()
+endfunction()
+
+# A planner configuration file in WORK.
+function(config name)
+  string(REPLACE ";" "\n" text "${ARGN}")
+  file(WRITE "${WORK}/${name}" "# test configuration\n${text}\n")
+endfunction()
+
 if(CASE STREQUAL "json")
   check_plan(errt)
 elseif(CASE STREQUAL "rrtstar")
@@ -71,6 +91,57 @@ elseif(CASE STREQUAL "start_outside")
   run("--start .* is outside the map bounds" plan --map "${MAP}" --start 100 17.5 1.5)
 elseif(CASE STREQUAL "start_unknown")
   run("--start: .* in unknown space" plan --map "${MAP}" --start 0.5 8.5 0.5)
+elseif(CASE STREQUAL "config_preset")
+  # Presets are built in; --goals overrides the file (the preset's n_goal is 60).
+  foreach(preset greedy conservative)
+    run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config ${preset} --goals 10 --iterations 500 --json)
+    expect_json(selected status)
+    expect_json(10 parameters n_goal)
+    expect_json(500 parameters iter)
+    string(JSON n LENGTH "${OUT}" candidates)
+    if(NOT n EQUAL 10)
+      message(FATAL_ERROR "${preset}: ${n} candidates, expected 10")
+    endif()
+    string(JSON knu_${preset} GET "${OUT}" parameters K_nu)
+  endforeach()
+  if(NOT knu_greedy EQUAL 2 OR NOT knu_conservative EQUAL 0.25)
+    message(FATAL_ERROR "K_nu: greedy ${knu_greedy}, conservative ${knu_conservative}")
+  endif()
+elseif(CASE STREQUAL "config_file")
+  config(planner.yaml "n_goal: 7" "K_nu: 0.5" "theta_s: 40" "Q_u: [1, 2, 3]" "iter: 400" "seed: 5")
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config planner.yaml --json)
+  expect_json(7 parameters n_goal)
+  expect_json(0.5 parameters K_nu)
+  expect_json(400 parameters iter)
+  expect_json(5 parameters seed)
+  expect_json(3.0 parameters Q_u 2)
+  string(JSON theta GET "${OUT}" parameters theta_s_deg)
+  if(theta LESS 39.999 OR theta GREATER 40.001)
+    message(FATAL_ERROR "theta_s_deg ${theta}, expected 40")
+  endif()
+  # The command line overrides the file.
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config planner.yaml --seed 9 --json)
+  expect_json(9 parameters seed)
+  expect_json(7 parameters n_goal)
+elseif(CASE STREQUAL "config_unknown_key")
+  config(unknown.yaml "K_nu: 0.5" "K_dd: 1.0")
+  run("--config: unknown.yaml:3: key 'K_dd' is unknown \\(did you mean 'K_d'\\?\\); known keys: .*n_goal"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config unknown.yaml)
+elseif(CASE STREQUAL "config_out_of_range")
+  config(range.yaml "r_s: -1")
+  run("--config: range.yaml:2: key 'r_s': parameter 'r_s' is -1; it must be in \\[0.1, 1000\\]"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config range.yaml)
+  config(theta.yaml "theta_s: 200")
+  run("--config: theta.yaml:2: key 'theta_s': .*degrees" plan --map "${MAP}" --start 10.5 17.5 1.5 --config theta.yaml)
+elseif(CASE STREQUAL "config_wrong_type")
+  config(type.yaml "n_goal: many")
+  run("--config: type.yaml:2: key 'n_goal': expected an integer, got 'many'"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config type.yaml)
+  config(list.yaml "Q_du: [1, 2]")
+  run("--config: list.yaml:2: key 'Q_du': expected a list of 3 numbers or one number"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)
+  run("--config: cannot read config file 'nosuch' \\(and it is not a preset"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config nosuch)
 else()
   message(FATAL_ERROR "unknown case '${CASE}'")
 endif()

@@ -48,6 +48,18 @@ namespace errt
             Previous
         };
 
+        /** @brief Sparse symmetric indefinite solver for Ipopt's KKT systems (see docs/nmpc.md, "Linear solver"). */
+        enum class LinearSolver
+        {
+            /**
+             * @brief errt's frontal LDL^T with threshold pivoting (exact, reentrant), given to Ipopt through its MA27
+             *        interface; solves of separate solvers may run in parallel threads.
+             */
+            Frontal,
+            /** @brief Ipopt's MUMPS (Debian's sequential MUMPS 5.5): solves of all solvers run one at a time. */
+            Mumps
+        };
+
         /** @brief Default options (the paper's UAV planning NMPC). */
         NmpcOptions();
 
@@ -93,6 +105,13 @@ namespace errt
          *        `warm_start_init_point`); they are kept only between solves of the same horizon.
          */
         bool warmStartMultipliers{true};
+        /** @brief Linear solver of Ipopt's Newton steps (Frontal by default: measured 4x faster, docs/nmpc.md). */
+        LinearSolver linearSolver{LinearSolver::Frontal};
+        /**
+         * @brief Threads of NmpcSolver::solveAll() (>= 1): the solver's own plus threads - 1 helper solvers, each on
+         *        its own persistent thread. Only used with LinearSolver::Frontal (MUMPS solves run one at a time).
+         */
+        unsigned int threads{2};
         /** @brief Ipopt `mu_strategy`: true = adaptive, false = monotone. */
         bool adaptiveBarrier{false};
         /** @brief Ipopt `print_level` (0..12); 0 keeps Ipopt silent. */

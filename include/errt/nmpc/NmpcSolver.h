@@ -26,17 +26,20 @@ namespace errt
      * where r_j = DynamicsModel::referenceState(path point j) for the first n_p points of the path (the last
      * point repeated when the path is shorter). x_j is the predicted state at time j Ts, and u_j acts over
      * [j Ts, (j+1) Ts]. The problem is solved with Ipopt in multiple-shooting form (inputs and states are
-     * variables, the dynamics are sparse equality constraints) with exact first and second derivatives.
+     * variables, the dynamics are sparse equality constraints) with exact first and second derivatives; Ipopt's
+     * Newton systems are factorised by errt's frontal LDL^T (or MUMPS, NmpcOptions::linearSolver).
      *
      * One solver owns one Ipopt application, initialised once and reused for every solve; solves with the same
      * horizon reuse Ipopt's internal structures. A solve can start from a supplied guess of the inputs (warm
      * start). Numerical trouble never throws: it is reported by NmpcSummary::status, and the summary's costs
      * stay defined. Invalid input (empty or non-finite path or state, wrong dimensions) throws errt::Exception.
      *
-     * Thread safety: a solver must not be used from two threads at once. Separate solvers may be used from
-     * separate threads, but their Ipopt solves run one at a time: Debian's MUMPS 5.5 keeps global state and
-     * aborts the process when two factorizations run concurrently, so every call into Ipopt holds one
-     * process-wide lock (docs/nmpc.md).
+     * Thread safety: a solver must not be used from two threads at once, and should stay on one thread (Ipopt 3.11
+     * tags its objects from a thread-local counter). Separate solvers may be used from separate threads. With the
+     * default frontal linear solver (NmpcOptions::LinearSolver::Frontal) their solves run in parallel; with MUMPS
+     * they run one at a time, since Debian's MUMPS 5.5 keeps global state and aborts the process when two
+     * factorizations run concurrently (every MUMPS solve holds one process-wide lock; docs/nmpc.md). solveAll()
+     * spreads cold solves over persistent helper threads.
      */
     class NmpcSolver
     {
@@ -73,6 +76,26 @@ namespace errt
          */
         NmpcSummary solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0,
                           const std::vector<Eigen::VectorXd> &initialInputs);
+
+        /**
+         * @brief Solve every path of @p paths from @p x0 from the default start (as solve(path, x0) with
+         *        NmpcOptions::InitialGuess::Reference), one summary per path in order.
+         *
+         * With NmpcOptions::threads > 1 and the frontal linear solver, the solves are shared between this thread
+         * and persistent helper threads, each owning a helper solver with the same options (created on the first
+         * call, kept until this solver is destroyed; an Ipopt application is always used from the thread that
+         * created it). A solve from the default start depends only on the path, x0 and the options, so the
+         * summaries equal those of solving the paths one by one with solve() (bit for bit; tested), whichever
+         * thread solved them. Throws errt::Exception, before any solve, if a path or x0 is invalid.
+         */
+        std::vector<NmpcSummary> solveAll(const std::vector<const std::vector<Eigen::Vector3d> *> &paths,
+                                          const Eigen::VectorXd &x0);
+
+        /**
+         * @brief Solves solveAll() runs at once: NmpcOptions::threads, at most the hardware's threads, and 1 with
+         *        MUMPS.
+         */
+        unsigned int getParallelism() const;
 
         /** @brief Forget the previous solution (used by NmpcOptions::InitialGuess::Previous). */
         void clearWarmStart();

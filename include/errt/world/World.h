@@ -75,6 +75,15 @@ namespace errt
          */
         void save(const std::string &path) const;
 
+        /**
+         * @brief The same world on a grid of edge @p resolution: a new voxel is occupied when any voxel of this
+         * world overlapping it is occupied or lies outside the bounds (conservative), free otherwise. The new grid
+         * is aligned with multiples of @p resolution and covers the old bounds. The start is kept when it is still
+         * free; the description gains the new resolution.
+         * @throws errt::Exception for a resolution that is not finite and > 0, a grid of more than 2^31 voxels, or
+         * a start that pooling made solid.
+         */
+        World pooled(double resolution) const;
         /** @brief The ground-truth octree (shared, read-only). */
         const std::shared_ptr<const octomap::OcTree> &tree() const { return tree_; }
         /** @brief The world box: voxels whose centres lie in it belong to the world. */

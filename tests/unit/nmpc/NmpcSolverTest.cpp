@@ -416,3 +416,107 @@ TEST(NmpcSolver, SeparateSolversInSeparateThreads)
             EXPECT_NEAR(got[t][i], expected[i % paths.size()], 1e-6 * expected[i % paths.size()]);
     }
 }
+
+namespace
+{
+    /** Paths like one ERRT call's candidates: a shared trunk, branches turning up to 90 degrees, climbs, 10-50 points.
+     */
+    std::vector<std::vector<Eigen::Vector3d>> branchingPaths()
+    {
+        std::vector<std::vector<Eigen::Vector3d>> paths;
+        for (int k = 0; k < 8; ++k)
+        {
+            std::vector<Eigen::Vector3d> p = linePath({0, 0, 1.5}, Eigen::Vector3d::UnitX(), 0.75, 3 + k);
+            const double yaw = (k % 2 == 0 ? 1 : -1) * 0.2 * k;
+            const Eigen::Vector3d d(std::cos(yaw), std::sin(yaw), k % 3 == 0 ? 0.3 : 0.0);
+            const int n = 10 + 5 * k;
+            while (static_cast<int>(p.size()) < n)
+                p.push_back(p.back() + 0.75 * d.normalized());
+            paths.push_back(p);
+        }
+        return paths;
+    }
+}  // namespace
+
+TEST(NmpcSolver, SolveAllEqualsSolvingOneByOne)
+{
+    // Helper threads and their solvers give the cold solve's answer bit for bit, on every call, also after the
+    // options change (the helpers follow them).
+    const auto paths = branchingPaths();
+    std::vector<const std::vector<Eigen::Vector3d> *> pointers;
+    for (const auto &p : paths)
+        pointers.push_back(&p);
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    errt::NmpcOptions options;
+    options.threads = 2;
+    errt::NmpcSolver sequential(uav(), options);
+    errt::NmpcSolver parallel(uav(), options);
+    for (const unsigned int horizon : {50u, 30u})
+    {
+        options.horizon = horizon;
+        sequential.setOptions(options);
+        parallel.setOptions(options);
+        for (int call = 0; call < 2; ++call)
+        {
+            const std::vector<errt::NmpcSummary> all = parallel.solveAll(pointers, x0);
+            ASSERT_EQ(all.size(), paths.size());
+            for (std::size_t i = 0; i < paths.size(); ++i)
+            {
+                sequential.clearWarmStart();
+                const errt::NmpcSummary one = sequential.solve(paths[i], x0);
+                EXPECT_EQ(all[i].status, one.status) << "path " << i;
+                EXPECT_EQ(all[i].iterations, one.iterations) << "path " << i;
+                EXPECT_EQ(all[i].actuationCost, one.actuationCost) << "path " << i << ", n_p " << horizon;
+                EXPECT_EQ(all[i].cost, one.cost) << "path " << i;
+                ASSERT_EQ(all[i].inputs.size(), horizon);
+                EXPECT_EQ(all[i].inputs.back(), one.inputs.back());
+            }
+        }
+    }
+    const std::vector<const std::vector<Eigen::Vector3d> *> bad{&paths[0], nullptr};
+    EXPECT_THROW(parallel.solveAll(bad, x0), errt::Exception);
+    EXPECT_TRUE(parallel.solveAll({}, x0).empty());
+}
+
+TEST(NmpcSolver, FrontalAndMumpsAgreeOnTheActuationCost)
+{
+    // Two exact linear solvers behind the same Ipopt iterations: J_a agrees within the stated tolerance
+    // (docs/nmpc.md: 1e-6 relative + 1e-6 absolute).
+    errt::NmpcOptions frontal, mumps;
+    mumps.linearSolver = errt::NmpcOptions::LinearSolver::Mumps;
+    errt::NmpcSolver a(uav(), frontal), b(uav(), mumps);
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    for (const auto &p : branchingPaths())
+    {
+        const errt::NmpcSummary sa = a.solve(p, x0), sb = b.solve(p, x0);
+        ASSERT_TRUE(sa.succeeded()) << sa.briefReport();
+        ASSERT_TRUE(sb.succeeded()) << sb.briefReport();
+        EXPECT_NEAR(sa.actuationCost, sb.actuationCost, 1e-6 * sb.actuationCost + 1e-6);
+        EXPECT_NEAR(sa.cost, sb.cost, 1e-6 * sb.cost + 1e-6);
+    }
+}
+
+TEST(NmpcSolver, WarmStartGivesTheColdCostWithinTolerance)
+{
+    // A warm start from another path's solution (a shared prefix) and from the path's own solution reach the cold
+    // solve's J_a within the stated tolerance (1e-6 relative + 1e-6 absolute).
+    errt::NmpcSolver solver(uav());
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    const auto paths = branchingPaths();
+    std::vector<Eigen::VectorXd> previous;
+    for (const auto &p : paths)
+    {
+        solver.clearWarmStart();
+        const errt::NmpcSummary cold = solver.solve(p, x0);
+        ASSERT_TRUE(cold.succeeded());
+        const errt::NmpcSummary own = solver.solve(p, x0, cold.inputs);
+        EXPECT_TRUE(own.warmStarted);
+        EXPECT_NEAR(own.actuationCost, cold.actuationCost, 1e-6 * cold.actuationCost + 1e-6);
+        if (!previous.empty())
+        {
+            const errt::NmpcSummary other = solver.solve(p, x0, previous);
+            EXPECT_NEAR(other.actuationCost, cold.actuationCost, 1e-6 * cold.actuationCost + 1e-6);
+        }
+        previous = cold.inputs;
+    }
+}

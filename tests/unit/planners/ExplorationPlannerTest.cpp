@@ -200,6 +200,60 @@ TEST(ExplorationEvaluator, PrunedSelectsExactlyWhatFullEvaluationSelects)
               << std::endl;
 }
 
+TEST(ExplorationEvaluator, ParallelRoundsSelectExactlyWhatOneThreadSelects)
+{
+    // Rounds of two concurrent solves (NmpcOptions::threads = 2) against one solve at a time, with and without
+    // pruning, and with MUMPS: the same selection, and the same J_a bit for bit wherever both solved (the
+    // frontal solver) or within the stated tolerance (frontal against MUMPS).
+    for (const std::uint64_t seed : {1u, 2u})
+    {
+        const Cave cave(seed);
+        const std::vector<errt::Candidate> base = candidatesOf(cave, seed);
+        ASSERT_FALSE(base.empty());
+        EvaluationSetup setup(cave, 20);
+        const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start, Eigen::Vector3d(0.3, -0.2, 0.0));
+        errt::NmpcOptions n;
+        n.horizon = 20;
+        n.threads = 1;
+        auto single = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);
+        n.linearSolver = errt::NmpcOptions::LinearSolver::Mumps;
+        auto mumps = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);
+        for (const bool pruning : {true, false})
+        {
+            errt::ExplorationEvaluator::Options o;
+            o.gainWeight = 0.5;
+            o.pruning = pruning;
+            errt::ExplorationEvaluator two(setup.gain, setup.solver, x0, o);
+            errt::ExplorationEvaluator one(setup.gain, single, x0, o);
+            errt::ExplorationEvaluator viaMumps(setup.gain, mumps, x0, o);
+            std::vector<errt::Candidate> a = base, b = base, c = base;
+            two.evaluate(a);
+            one.evaluate(b);
+            viaMumps.evaluate(c);
+            ASSERT_GE(one.getSelected(), 0);
+            EXPECT_EQ(two.getSelected(), one.getSelected()) << "seed " << seed << " pruning " << pruning;
+            EXPECT_EQ(viaMumps.getSelected(), one.getSelected()) << "seed " << seed << " pruning " << pruning;
+            if (!pruning)
+            {
+                EXPECT_EQ(two.getSolveCount(), one.getSolveCount());
+            }
+            for (std::size_t i = 0; i < base.size(); ++i)
+            {
+                const auto &ea = two.getEvaluations()[i], &eb = one.getEvaluations()[i],
+                           &ec = viaMumps.getEvaluations()[i];
+                if (ea.solved() && eb.solved())
+                {
+                    EXPECT_EQ(ea.actuation, eb.actuation) << "candidate " << i;
+                }
+                if (eb.solved() && ec.solved())
+                {
+                    EXPECT_NEAR(ec.actuation, eb.actuation, 1e-6 * eb.actuation + 1e-6) << "candidate " << i;
+                }
+            }
+        }
+    }
+}
+
 TEST(ExplorationEvaluator, WithoutGainAndActuationWeightsTheShortestPathWins)
 {
     const Cave cave(1);

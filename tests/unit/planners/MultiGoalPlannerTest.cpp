@@ -16,6 +16,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
 
 #include <gtest/gtest.h>
 
@@ -353,5 +354,69 @@ TEST(ERRTMultiGoal, RepeatedSolveAndClear)
         EXPECT_TRUE(planner->getCandidates().empty());
         EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::None);
         map.pdef->clearSolutionPaths();
+    }
+}
+
+TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
+{
+    ompl::RNG::setSeed(7);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 1500);
+    const errt::ERRT *p = planner.get();
+    // Fires exactly when the tree stage ends: one candidate is still improved and evaluated, no other.
+    const ob::PlannerTerminationCondition ptc([p] { return p->numIterations() >= 1500; });
+    bool evaluatorSawTermination = false;
+    planner->setTerminableEvaluator(
+        [&](std::vector<errt::Candidate> &cands, const ob::PlannerTerminationCondition &condition) {
+            evaluatorSawTermination = condition();
+            for (auto &c : cands)
+                c.cost = c.path ? c.length : -1e9;  // an unimproved candidate must never be selected
+        });
+    ASSERT_EQ(planner->solve(ptc), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(evaluatorSawTermination);
+    EXPECT_TRUE(planner->wasInterrupted());
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::Selected);
+    const auto &cands = planner->getCandidates();
+    ASSERT_GT(planner->getGoalsReached(), 1u);
+    int improved = -1;
+    std::size_t improvedCount = 0;
+    for (std::size_t i = 0; i < cands.size(); ++i)
+    {
+        if (!cands[i].reached)
+            continue;
+        if (cands[i].path)
+        {
+            improved = static_cast<int>(i);
+            ++improvedCount;
+            EXPECT_FALSE(cands[i].interrupted);
+        }
+        else
+        {
+            EXPECT_TRUE(cands[i].interrupted) << i;
+            EXPECT_TRUE(cands[i].treePath) << i;
+        }
+    }
+    EXPECT_EQ(improvedCount, 1u);
+    EXPECT_EQ(planner->getSelected(), improved);
+    ASSERT_TRUE(map.pdef->hasExactSolution());
+}
+
+TEST(ERRTMultiGoal, TightTimeBudgetEndsTheCall)
+{
+    ompl::RNG::setSeed(8);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 100000000);
+    const ompl::time::point start = ompl::time::now();
+    const ob::PlannerStatus status = planner->ob::Planner::solve(0.3);
+    const double seconds = ompl::time::seconds(ompl::time::now() - start);
+    EXPECT_LT(seconds, 10.0);  // generous: the tree alone would take hours
+    EXPECT_LT(planner->numIterations(), 100000000u);
+    if (planner->getGoalsReached() > 0)
+    {
+        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_GE(planner->getSelected(), 0);
+        EXPECT_TRUE(planner->getCandidates()[static_cast<std::size_t>(planner->getSelected())].path);
     }
 }

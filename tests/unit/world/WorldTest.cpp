@@ -242,3 +242,29 @@ TEST(World, KnownAroundKnowsExactlyTheBall)
     EXPECT_THROW(w.knownAround(*w.start(), -1.0), errt::Exception);
     EXPECT_EQ(w.knownAround(Eigen::Vector3d(-100, -100, -100), 1.0)->size(), 0u);
 }
+
+TEST(WorldPooled, CoarseVoxelIsOccupiedWhenAnyFineVoxelIs)
+{
+    // 4 x 4 x 4 voxels of 0.5 m, free except one fine voxel in the coarse voxel (1, 1, 1) of 1 m.
+    errt::VoxelGrid grid(Eigen::Vector3d::Zero(), 0.5, Eigen::Vector3i(4, 4, 4), errt::VoxelState::Free);
+    grid.setState(Eigen::Vector3i(3, 2, 3), errt::VoxelState::Occupied);
+    const errt::World fine = errt::World::fromGrid(grid, Eigen::Vector3d(0.25, 0.25, 0.25), "test");
+    const errt::World coarse = fine.pooled(1.0);
+    EXPECT_DOUBLE_EQ(coarse.resolution(), 1.0);
+    EXPECT_EQ(coarse.dims(), Eigen::Vector3i(2, 2, 2));
+    EXPECT_EQ(coarse.counts().occupied, 1u);
+    EXPECT_EQ(coarse.counts().free, 7u);
+    EXPECT_FALSE(coarse.isFree(Eigen::Vector3d(1.5, 1.5, 1.5)));
+    EXPECT_TRUE(coarse.isFree(Eigen::Vector3d(0.5, 1.5, 1.5)));
+    ASSERT_TRUE(coarse.start().has_value());
+    EXPECT_NE(coarse.description().find("pooled to 1 m"), std::string::npos);
+    // Finer: every voxel split in eight.
+    const errt::World finer = fine.pooled(0.25);
+    EXPECT_EQ(finer.counts().occupied, 8u);
+    EXPECT_EQ(finer.counts().free, 8u * 63u);
+    // A start that pooling makes solid, and bad resolutions.
+    const errt::World blocked = errt::World::fromGrid(grid, Eigen::Vector3d(1.25, 1.25, 1.25), "test");
+    EXPECT_THROW(blocked.pooled(1.0), errt::Exception);
+    EXPECT_THROW(fine.pooled(0.0), errt::Exception);
+    EXPECT_THROW(fine.pooled(std::nan("")), errt::Exception);
+}

@@ -27,5 +27,12 @@ namespace errt
         double length{std::numeric_limits<double>::infinity()};
         /** @brief Path-level cost from the candidate evaluator (default: length); the least is selected. */
         double cost{std::numeric_limits<double>::infinity()};
+        /** @brief Information gain nu of @c path when the evaluation computed it, else NaN. */
+        double informationGain{std::numeric_limits<double>::quiet_NaN()};
+        /**
+         * @brief Reached, but not improved (@c path null) or not evaluated (@c cost NaN) because the planner's
+         * termination condition fired after the tree stage.
+         */
+        bool interrupted{false};
     };
 }  // namespace errt

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <errt/planners/Candidate.h>
+#include <errt/planners/ExplorationParameters.h>
 
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace errt
@@ -21,7 +23,24 @@ namespace errt
      * number of iterations the lowest-cost tree path to every reached goal is extracted, improved (goal joined
      * to the first collision-free vertex from the root, redundant vertices removed, interpolated at a fixed
      * spacing) and evaluated by a path-level candidate evaluator; the least-cost candidate is the solution.
-     * With any other goal it behaves exactly as RRT* (bounded by the `iterations` parameter as well).
+     * With any other goal it behaves exactly as RRT* (bounded by the `iter` parameter as well).
+     *
+     * Parameters: every member of errt::ExplorationParameters (the paper's Table I and the practical ones) is a
+     * declared OMPL parameter under its paper name (`n_goal`, `r_s`, `theta_s` [rad], `l_s`, `K_d`, `K_nu`, `K_a`,
+     * `Q_u`, `Q_du` ("a b c" or one number), `iter` (alias `iterations`), `g_res`, `n_p`, `robot_radius`,
+     * `goal_radius`, `interpolation_spacing`, `seed`, `pruning`, `local_box`, `local_box_half_extent`,
+     * `min_goal_distance`) with its validation interval as range suggestion; `range` is RRT*'s own. The tree
+     * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
+     * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
+     * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
+     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Setting a value
+     * outside its interval through params() fails (setParam() returns false, a warning names the parameter and
+     * its bound, the value is unchanged); the C++ setters throw errt::Exception.
+     *
+     * Termination: the condition given to solve() bounds the tree (with `iter`) and is checked again between the
+     * candidates of the later stages: once it has fired, at least one reached candidate is still improved and
+     * evaluated, the others are marked Candidate::interrupted, and the best candidate evaluated so far is
+     * selected.
      * @par External documentation
      * B. Lindqvist, A. Agha-mohammadi and G. Nikolakopoulos, Exploration-RRT: A multi-objective Path Planning
      * and Exploration Framework for Unknown and Unstructured Environments, IEEE/RSJ International Conference on
@@ -38,6 +57,8 @@ namespace errt
             NoGoals,        ///< the MultiGoalRegion holds no goal (PlannerStatus::INVALID_GOAL): nothing to explore
             NoGoalReached,  ///< goals exist, none reached or all excluded by the evaluator
                             ///< (APPROXIMATE_SOLUTION/TIMEOUT)
+            Interrupted,    ///< goals were reached, but the termination condition fired before any of them
+                            ///< could be evaluated to a cost (TIMEOUT)
             Selected        ///< a candidate was selected / an exact solution was found (EXACT_SOLUTION)
         };
 
@@ -55,6 +76,13 @@ namespace errt
          * selected; NaN excludes a candidate). It is called once per solve() with all candidates.
          */
         using CandidateEvaluator = std::function<void(std::vector<Candidate> &)>;
+
+        /**
+         * @brief A CandidateEvaluator that also receives solve()'s termination condition: it should check it
+         * between candidates and, once it fires, leave the rest with cost NaN and Candidate::interrupted set.
+         */
+        using TerminableEvaluator =
+            std::function<void(std::vector<Candidate> &, const ompl::base::PlannerTerminationCondition &)>;
 
         /** @brief The planner on @p si. */
         explicit ERRT(const ompl::base::SpaceInformationPtr &si);
@@ -75,18 +103,33 @@ namespace errt
          */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /** @brief Iterations per solve() (the paper's `iter`). @throws errt::Exception for 0. */
+        /** @brief Iterations per solve() (the paper's `iter`). @throws errt::Exception outside [1, 1e8]. */
         void setIterations(unsigned int iterations);
         /** @brief Iterations per solve(). */
-        unsigned int getIterations() const { return iterationLimit_; }
+        unsigned int getIterations() const { return exploration_.iter; }
 
-        /** @brief Spacing of the interpolated path points. @throws errt::Exception unless finite and > 0. */
+        /** @brief Spacing of the interpolated path points. @throws errt::Exception outside [0.01, 100]. */
         void setInterpolationSpacing(double spacing);
         /** @brief Spacing of the interpolated path points. */
-        double getInterpolationSpacing() const { return interpolationSpacing_; }
+        double getInterpolationSpacing() const { return exploration_.interpolationSpacing; }
 
-        /** @brief Replace the candidate evaluator; an empty function restores the default (cost = length). */
+        /**
+         * @brief Set every parameter at once (also RRT*'s `range` from @p parameters.range).
+         * @throws errt::Exception naming the first bad parameter (ExplorationParameters::validate()).
+         */
+        void setExplorationParameters(const ExplorationParameters &parameters);
+        /** @brief Every parameter; `range` is RRT*'s current one when set (> 0). */
+        ExplorationParameters getExplorationParameters() const;
+
+        /**
+         * @brief Replace the candidate evaluator; an empty function restores the default: with an
+         * errt::ExplorationObjective as the problem's objective its path-level totals (nu == 0 excluded, exact
+         * lower-bound pruning of NMPC solves, the termination condition checked before each solve), else
+         * cost = length.
+         */
         void setCandidateEvaluator(CandidateEvaluator evaluator);
+        /** @brief As setCandidateEvaluator(), for an evaluator that takes the termination condition. */
+        void setTerminableEvaluator(TerminableEvaluator evaluator);
 
         /** @brief The candidates of the last multi-goal solve(), one per goal in goal order. */
         const std::vector<Candidate> &getCandidates() const { return candidates_; }
@@ -103,17 +146,31 @@ namespace errt
         /** @brief Number of goals reached by the last multi-goal solve(). */
         unsigned int getGoalsReached() const { return goalsReached_.load(); }
 
+        /** @brief Whether the last solve() left a reached candidate unimproved or unevaluated (termination). */
+        bool wasInterrupted() const;
+
     protected:
-        /** @brief Calls the candidate evaluator; override for a different path-level evaluation. */
-        virtual void evaluateCandidates(std::vector<Candidate> &candidates);
+        /**
+         * @brief Calls the candidate evaluator (or the default, see setCandidateEvaluator()); override for a
+         * different path-level evaluation. @p ptc is solve()'s termination condition.
+         */
+        virtual void evaluateCandidates(std::vector<Candidate> &candidates,
+                                        const ompl::base::PlannerTerminationCondition &ptc);
 
     private:
         void resetResults();
-        void extractCandidates(const MultiGoalRegion &goals);
+        void extractCandidates(const MultiGoalRegion &goals, const ompl::base::PlannerTerminationCondition &ptc);
+        void evaluateWithObjective(std::vector<Candidate> &candidates,
+                                   const ompl::base::PlannerTerminationCondition &ptc) const;
+        void updateExploration(const std::function<void(ExplorationParameters &)> &change);
+        template <typename T>
+        void declareExplorationParam(const std::string &name, T ExplorationParameters::*member,
+                                     const std::string &range);
+        void declareVectorParam(const std::string &name, Eigen::Vector3d ExplorationParameters::*member,
+                                const std::string &range);
 
-        unsigned int iterationLimit_{1500};
-        double interpolationSpacing_{0.75};
-        CandidateEvaluator evaluator_;
+        ExplorationParameters exploration_;
+        TerminableEvaluator evaluator_;
         std::vector<Candidate> candidates_;
         std::vector<const Motion *> candidateMotions_;
         int selected_{-1};
@@ -122,5 +179,6 @@ namespace errt
         std::atomic<unsigned int> progressIterations_{0};
         std::atomic<unsigned int> goalsReached_{0};
         std::atomic<double> bestCostProgress_;
+        std::atomic<double> gainProgress_;
     };
 }  // namespace errt

@@ -33,8 +33,12 @@ namespace errt
      * greater than the best total found. A skipped candidate's total is strictly greater than the best, so it can
      * neither win nor tie; a candidate whose bound equals the best total is still solved, so ties are broken by
      * index exactly as full evaluation (least total, then least index) breaks them. Every solve starts from the
-     * solver's default initial guess (its warm start is cleared first), so a solve's result does not depend on
-     * the order of solves: pruned and full evaluation select the same candidate with the same J_a.
+     * solver's default initial guess (NmpcSolver::solveAll), so a solve's result does not depend on the order of
+     * solves, nor on the thread that ran it: pruned and full evaluation select the same candidate with the same J_a.
+     * The solves run in rounds of p = NmpcSolver::getParallelism() candidates (2 by default with the frontal linear
+     * solver): the next p candidates in bound order whose bounds do not exceed the best total of the earlier rounds
+     * are solved concurrently. A round may solve a candidate that a one-at-a-time evaluation would have pruned (never
+     * the reverse); which candidates are solved depends only on p, so the evaluation is deterministic.
      *
      * A pruned candidate's Candidate::cost is +infinity (its Evaluation says it was not solved and gives its
      * lower bound). NMPC failures do not exclude a candidate: the solver's defined J_a is used and its status is

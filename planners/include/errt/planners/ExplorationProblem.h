@@ -5,8 +5,10 @@
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/planners/Candidate.h>
 #include <errt/planners/ExplorationEvaluator.h>
+#include <errt/planners/ExplorationParameters.h>
 
 #include <ompl/base/PlannerStatus.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 
 #include <Eigen/Core>
 
@@ -36,7 +38,9 @@ namespace errt
      * runs it.
      *
      * Determinism: solve() calls ompl::RNG::setSeed(seed) (process-wide) before building the planner, so the same
-     * inputs and seed give a bit-identical plan. With Planner::RRTstar, OMPL's stock RRTstar grows a tree for the
+     * inputs and seed give a bit-identical plan. The problem's objective is an errt::ExplorationObjective with the same
+     * weights (the tree runs on K_d times the length; the reported solution carries the evaluator's total, which
+     * equals the objective's path-level total). With Planner::RRTstar, OMPL's stock RRTstar grows a tree for the
      * same iterations on the same space, checker and MultiGoalRegion; its one solution path (interpolated at the
      * same spacing) is the only reached candidate and is evaluated the same way.
      *
@@ -45,39 +49,15 @@ namespace errt
     class ExplorationProblem
     {
     public:
-        /** @brief The tree planner. */
-        enum class Planner
-        {
-            ERRT,    ///< errt::ERRT: one tree, a candidate per goal
-            RRTstar  ///< OMPL's RRTstar toward the same MultiGoalRegion: one candidate (baseline)
-        };
+        /** @brief The tree planner (ERRT or the RRT* baseline). */
+        using Planner = ExplorationPlanner;
 
-        /** @brief Table I parameters (their paper names in the comments and in error messages) and practical ones. */
-        struct Parameters
-        {
-            std::size_t nGoal{40};                                 ///< n_goal: candidate goals wanted (>= 1)
-            double rS{6.0};                                        ///< r_s: lidar range [m] (> 0)
-            double thetaS{32.0 * 3.14159265358979323846 / 180.0};  ///< theta_s: vertical field of view [rad] (0, pi)
-            double lS{0.1};                                        ///< l_s: lidar inner array size [m] (>= 0)
-            double kD{1.0};                                        ///< K_d: distance weight (>= 0)
-            double kNu{1.0};                                       ///< K_nu: information-gain weight (>= 0)
-            double kA{1.0};                      ///< K_a: actuation weight (>= 0; the paper's sum is 1)
-            Eigen::Vector3d qU{2.0, 2.0, 2.0};   ///< Q_u: diagonal of the NMPC input weight (>= 0)
-            Eigen::Vector3d qDu{2.0, 2.0, 2.0};  ///< Q_du: diagonal of the NMPC input-rate weight (>= 0)
-            unsigned int iter{1500};             ///< iter: tree iterations (>= 1)
-            double gRes{0.0};                    ///< g_res: grid resolution [m]; 0 = the octree's own
-            unsigned int nP{50};                 ///< n_p: NMPC horizon (>= 1)
-            double robotRadius{0.4};             ///< robot sphere radius [m] (> 0)
-            double range{1.5};                   ///< tree extension length [m] (> 0; RRT*'s `range`)
-            double goalRadius{0.5};              ///< radius of each goal's ball [m] (> 0)
-            double interpolationSpacing{0.75};   ///< path point spacing [m] (> 0)
-            std::uint64_t seed{1};               ///< seed of goals and tree
-            bool pruning{true};                  ///< exact lower-bound pruning of NMPC solves
-            Planner planner{Planner::ERRT};      ///< tree planner
-
-            /** @brief Empty when valid, else a message naming the first bad parameter and its bound. */
-            std::string validate() const;
-        };
+        /**
+         * @brief Table I parameters (their paper names in the comments and in error messages) and practical ones;
+         * see errt::ExplorationParameters. The same struct configures the ERRT planner of the call
+         * (ERRT::setExplorationParameters()), so the planner's declared parameters report it.
+         */
+        using Parameters = ExplorationParameters;
 
         /** @brief How a call ended. */
         enum class Outcome
@@ -106,6 +86,7 @@ namespace errt
             Outcome outcome{Outcome::NoCandidate};  ///< see Outcome
             ompl::base::PlannerStatus status;       ///< the planner's status (INVALID_START, ...)
             GoalGenerator::Status goalStatus{GoalGenerator::Status::NoGoalExists};  ///< goal generation's status
+            bool goalFallback{false};            ///< local_box: the box yielded no goal, the whole map was sampled
             std::vector<Eigen::Vector3d> goals;  ///< the goals, in MultiGoalRegion order
             std::vector<Candidate> candidates;   ///< one per goal (paths hold their space information)
             std::vector<ExplorationEvaluator::Evaluation> evaluations;  ///< one per candidate
@@ -123,11 +104,16 @@ namespace errt
         /**
          * @brief Plan from @p state (the UAV's measured [p, v, phi, theta]; see uavState()) on the known map
          * @p tree inside @p bounds.
+         *
+         * @p ptc bounds the tree stage (with `iter`) and ERRT's improvement stage (checked between candidates; at
+         * least one reached candidate is improved, the others are marked Candidate::interrupted). The NMPC
+         * evaluation of the improved candidates is not cut short.
          * @throws errt::Exception for a null or empty tree, invalid bounds, a state of the wrong size or not
          * finite, or invalid parameters (the message names the parameter).
          */
         Result solve(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Eigen::VectorXd &state,
-                     const Parameters &parameters);
+                     const Parameters &parameters,
+                     const ompl::base::PlannerTerminationCondition &ptc = ompl::base::plannerNonTerminatingCondition());
 
         /** @brief The UAV's measured state [p, v, roll, pitch]. */
         static Eigen::VectorXd uavState(const Eigen::Vector3d &position,

@@ -1,0 +1,25 @@
+// A short exploration mission through the library API: the built-in cave, the paper's set-up (lidar r_s = 6 m,
+// discovery at r_s + 1 m, the UAV following each path at 1.2 m/s), stopped after 60 s of mission time.
+#include <errt/errt.h>
+
+#include <iostream>
+
+int main()
+{
+    const errt::World world = errt::CaveGenerator(errt::CaveOptions::paperCave(1)).generate();
+
+    errt::MissionOptions options;  // Table I planner parameters, goals sampled near the vehicle first
+    options.timeLimit = 60.0;
+    options.seed = 3;
+    errt::ExplorationMission mission(world, options);
+
+    const errt::MissionSummary s = mission.run([](const errt::MissionLog &log, const errt::MissionSummary &now) {
+        std::cout << "plan " << log.plans.size() << " at t = " << now.missionTime << " s: coverage "
+                  << 100.0 * now.coverageFinal << " %\n";
+    });
+    std::cout << "outcome: " << errt::toString(s.outcome) << " (" << s.message << ")\n"
+              << "coverage " << 100.0 * s.coverageFinal << " % of " << s.discoverableVoxels
+              << " discoverable voxels, distance " << s.distance << " m, flight " << s.flightTime << " s, planning "
+              << s.planningTime << " s in " << s.planningCalls << " calls\n";
+    return s.collisions == 0 ? 0 : 1;
+}

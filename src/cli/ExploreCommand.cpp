@@ -1,0 +1,162 @@
+// `errt explore`: an exploration mission in simulation, with its results and pictures.
+
+#include "CliError.h"
+#include "Commands.h"
+#include "MissionOutputs.h"
+#include "MissionConfig.h"
+#include "WorldSource.h"
+
+#include <errt/Exception.h>
+#include <errt/mission/DiscoverableSpace.h>
+#include <errt/mission/ExplorationMission.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+    struct ExploreArgs
+    {
+        std::string world{"cave"};
+        std::vector<double> start;
+        double resolution{0.0};
+        std::uint64_t seed{1};
+        std::string tuning{"greedy"};
+        double timeLimit{1200.0};
+        std::string planner{"errt"};
+        std::string out;
+        double planningCharge{-1.0};
+        bool noPlots{false};
+        bool quiet{false};
+    };
+
+    std::string defaultOut(const ExploreArgs &args)
+    {
+        std::string name = args.world;
+        const auto slash = name.find_last_of('/');
+        if (slash != std::string::npos)
+            name = name.substr(slash + 1);
+        const auto dot = name.find_last_of('.');
+        if (dot != std::string::npos && dot > 0)
+            name = name.substr(0, dot);
+        return "results/explore-" + name + "-" + args.tuning.substr(args.tuning.find_last_of('/') + 1) + "-seed" +
+               std::to_string(args.seed);
+    }
+
+    void explore(const ExploreArgs &args)
+    {
+        errt::cli::require(args.planner == "errt", "--planner: only 'errt' is available");
+        std::optional<Eigen::Vector3d> start;
+        if (!args.start.empty())
+            start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);
+        const errt::World world = errt::cli::loadWorld(args.world, args.resolution, start);
+
+        errt::MissionOptions options;
+        errt::cli::loadMissionTuning(args.tuning, options);
+        options.start = start;
+        options.seed = args.seed;
+        options.timeLimit = args.timeLimit;
+        options.planningCharge = args.planningCharge;
+        const std::string error = options.validate();
+        errt::cli::require(error.empty(), error);
+
+        std::optional<errt::ExplorationMission> mission;
+        try
+        {
+            mission.emplace(world, options);
+        }
+        catch (const errt::Exception &e)
+        {
+            throw errt::cli::CliError(e.what());
+        }
+        const std::string out = args.out.empty() ? defaultOut(args) : args.out;
+        const bool tty = isatty(fileno(stderr)) != 0;
+        if (!args.quiet)
+            std::cerr << "errt explore: " << world.description() << ", " << mission->discoverable().size()
+                      << " discoverable voxels, start (" << mission->start().transpose() << "), tuning " << args.tuning
+                      << ", seed " << args.seed << std::endl;
+        const auto progress = [&](const errt::MissionLog &log, const errt::MissionSummary &s) {
+            if (args.quiet)
+                return;
+            if (!tty && log.plans.size() % 10 != 1)
+                return;
+            std::ostringstream line;
+            line << std::fixed << std::setprecision(1) << "t " << std::setw(6) << s.missionTime << " s  coverage "
+                 << std::setw(5) << 100.0 * s.coverageFinal << " %  distance " << std::setw(6) << s.distance
+                 << " m  plans " << std::setw(4) << log.plans.size() << std::setprecision(3) << "  last "
+                 << log.plans.back().times.total << " s (" << errt::toString(log.plans.back().outcome) << ")";
+            std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
+        };
+        const errt::MissionSummary summary = mission->run(progress);
+        if (tty && !args.quiet)
+            std::cerr << std::endl;
+
+        nlohmann::json extra;
+        extra["world"] = args.world;
+        extra["world_description"] = world.description();
+        extra["resolution_m"] = world.resolution();
+        extra["start"] = {mission->start().x(), mission->start().y(), mission->start().z()};
+        extra["planner"] = args.planner;
+        extra["tuning"] = args.tuning;
+        extra["seed"] = args.seed;
+        extra["time_limit_s"] = args.timeLimit;
+        errt::cli::writeMissionOutputs(out, *mission, summary, extra);
+        std::string plotError;
+        if (!args.noPlots)
+            plotError = errt::cli::plotMission(out);
+
+        std::cout << std::fixed << std::setprecision(1) << "outcome " << errt::toString(summary.outcome) << ": "
+                  << summary.message << "\n"
+                  << "coverage " << 100.0 * summary.coverageFinal << " % of " << summary.discoverableVoxels
+                  << " discoverable voxels; mission " << summary.missionTime << " s (flight " << summary.flightTime
+                  << " s, planning " << summary.planningTime << " s in " << summary.planningCalls << " calls, p50 "
+                  << std::setprecision(3) << summary.planningTimeP50 << " s); distance " << std::setprecision(1)
+                  << summary.distance << " m\n";
+        const auto figure = [](double v, const char *unit) {
+            std::ostringstream s;
+            if (std::isfinite(v))
+                s << std::fixed << std::setprecision(1) << v << ' ' << unit;
+            else
+                s << "not reached";
+            return s.str();
+        };
+        std::cout << "90 %: " << figure(summary.timeTo90, "s") << ", " << figure(summary.distanceTo90, "m")
+                  << "; 100 %: " << figure(summary.timeTo100, "s") << ", " << figure(summary.distanceTo100, "m")
+                  << "\nresults in " << out << "/ (summary.json, coverage.csv, trajectory.csv, final_map.bt"
+                  << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
+        if (!plotError.empty())
+            std::cerr << "errt explore: warning: no pictures: " << plotError << std::endl;
+    }
+}  // namespace
+
+void errt::cli::registerExploreCommand(CLI::App &app)
+{
+    auto args = std::make_shared<ExploreArgs>();
+    CLI::App *cmd = app.add_subcommand("explore", "Run an exploration mission in simulation and write its results");
+    cmd->add_option("--world", args->world, "cave (built-in), FILE.bt|.ot, or a mesh FILE.stl|.obj|.dae|.ply")
+        ->capture_default_str();
+    cmd->add_option("--start", args->start, "Start position X Y Z (default: the world's start)")->expected(3);
+    cmd->add_option("--resolution", args->resolution,
+                    "Grid the mission plans and simulates on [m] (default: the world's own)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")->capture_default_str();
+    cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
+    cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s]")->capture_default_str();
+    cmd->add_option("--planner", args->planner, "Planner: errt")->capture_default_str();
+    cmd->add_option("--out", args->out, "Output folder (default: results/explore-<world>-<tuning>-seed<S>)");
+    cmd->add_option("--planning-charge", args->planningCharge,
+                    "Planning seconds charged to the mission clock per call (negative = measured)")
+        ->capture_default_str();
+    cmd->add_flag("--no-plots", args->noPlots, "Do not draw the pictures");
+    cmd->add_flag("--quiet", args->quiet, "No progress line");
+    cmd->callback([args] { explore(*args); });
+}

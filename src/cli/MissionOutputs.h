@@ -1,0 +1,30 @@
+#pragma once
+
+#include <errt/mission/ExplorationMission.h>
+#include <errt/mission/MissionSummary.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace errt::cli
+{
+    /** @brief The summary as the JSON object of summary.json (NaN figures are null). */
+    nlohmann::json summaryJson(const MissionSummary &summary);
+
+    /**
+     * @brief Write a finished mission's files into @p dir (created if needed): summary.json, coverage.csv,
+     * trajectory.csv, plans.csv, candidates.csv, map_topdown.csv and final_map.bt. @p extra is merged into
+     * summary.json (world, planner, tuning, seed, ...).
+     * @throws CliError when a file cannot be written.
+     */
+    void writeMissionOutputs(const std::string &dir, const ExplorationMission &mission, const MissionSummary &summary,
+                             const nlohmann::json &extra);
+
+    /**
+     * @brief Draw the mission's pictures (coverage.png, map.png) from the files in @p dir with the plotting
+     * script and Debian's python3 + matplotlib. Returns an empty string on success, else why it failed (the
+     * mission's files stay valid).
+     */
+    std::string plotMission(const std::string &dir);
+}  // namespace errt::cli

@@ -1,0 +1,173 @@
+#include "YamlFields.h"
+
+#include "CliError.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+    std::string lower(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        return s;
+    }
+
+    /** Levenshtein distance, case-insensitive. */
+    std::size_t editDistance(const std::string &a0, const std::string &b0)
+    {
+        const std::string a = lower(a0), b = lower(b0);
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j)
+            row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i)
+        {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j)
+            {
+                const std::size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                diagonal = up;
+            }
+        }
+        return row[b.size()];
+    }
+}  // namespace
+
+std::string errt::cli::yamlUnknownKey(const std::string &source, const std::string &key, const YAML::Node &node,
+                                      const std::vector<std::string> &known)
+{
+    const std::string bare = key.substr(key.find_last_of('.') + 1);
+    std::string closest, list;
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    for (const std::string &k : known)
+    {
+        const std::size_t d = editDistance(bare, k);
+        if (d < best)
+        {
+            best = d;
+            closest = k;
+        }
+        list += (list.empty() ? "" : ", ") + k;
+    }
+    const bool close = best <= std::max<std::size_t>(2, bare.size() / 3);
+    return yamlWhere(source, key, node) + " is unknown" + (close ? " (did you mean '" + closest + "'?)" : "") +
+           "; known keys: " + list;
+}
+
+std::string errt::cli::yamlWhere(const std::string &source, const std::string &key, const YAML::Node &node)
+{
+    std::ostringstream out;
+    out << source;
+    if (!node.Mark().is_null())
+        out << ":" << node.Mark().line + 1;
+    out << ": key '" << key << "'";
+    return out.str();
+}
+
+double errt::cli::yamlNumber(const std::string &source, const std::string &key, const YAML::Node &node)
+{
+    if (!node.IsScalar())
+        throw CliError(yamlWhere(source, key, node) + ": expected a number");
+    double value = 0.0;
+    try
+    {
+        value = node.as<double>();
+    }
+    catch (const YAML::Exception &)
+    {
+        throw CliError(yamlWhere(source, key, node) + ": expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value))
+        throw CliError(yamlWhere(source, key, node) + ": expected a finite number, got '" + node.Scalar() + "'");
+    return value;
+}
+
+unsigned long long errt::cli::yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
+                                          unsigned long long max)
+{
+    if (!node.IsScalar())
+        throw CliError(yamlWhere(source, key, node) + ": expected an integer");
+    long long value = 0;
+    try
+    {
+        value = node.as<long long>();
+    }
+    catch (const YAML::Exception &)
+    {
+        throw CliError(yamlWhere(source, key, node) + ": expected an integer, got '" + node.Scalar() + "'");
+    }
+    if (value < 0 || static_cast<unsigned long long>(value) > max)
+        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() + " is out of range [0, " +
+                       std::to_string(max) + "]");
+    return static_cast<unsigned long long>(value);
+}
+
+bool errt::cli::yamlBoolean(const std::string &source, const std::string &key, const YAML::Node &node)
+{
+    try
+    {
+        if (node.IsScalar())
+            return node.as<bool>();
+    }
+    catch (const YAML::Exception &)
+    {
+    }
+    throw CliError(yamlWhere(source, key, node) + ": expected true or false");
+}
+
+Eigen::Vector3d errt::cli::yamlVector3(const std::string &source, const std::string &key, const YAML::Node &node)
+{
+    if (node.IsScalar())
+        return Eigen::Vector3d::Constant(yamlNumber(source, key, node));
+    if (!node.IsSequence() || node.size() != 3)
+        throw CliError(yamlWhere(source, key, node) + ": expected a list of 3 numbers or one number");
+    Eigen::Vector3d v;
+    for (std::size_t i = 0; i < 3; ++i)
+        v[static_cast<Eigen::Index>(i)] = yamlNumber(source, key + "[" + std::to_string(i) + "]", node[i]);
+    return v;
+}
+
+void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
+                             const YamlHandlers &handlers)
+{
+    if (node.IsNull())
+        return;
+    if (!node.IsMap())
+        throw CliError(source + ": '" + what + "' must be a map of keys to values");
+    for (const auto &entry : node)
+    {
+        const std::string key = entry.first.as<std::string>();
+        const auto it = handlers.find(key);
+        if (it != handlers.end())
+        {
+            it->second(entry.second);
+            continue;
+        }
+        std::vector<std::string> known;
+        for (const auto &h : handlers)
+            known.push_back(h.first);
+        throw CliError(yamlUnknownKey(source, what + "." + key, entry.first, known));
+    }
+}
+
+YAML::Node errt::cli::yamlLoadFile(const std::string &path)
+{
+    try
+    {
+        return YAML::LoadFile(path);
+    }
+    catch (const YAML::BadFile &)
+    {
+        throw CliError("cannot read '" + path + "'");
+    }
+    catch (const YAML::Exception &e)
+    {
+        throw CliError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    }
+}

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace errt::cli
+{
+    /** @brief "SOURCE:LINE: key 'KEY'", the prefix of every configuration error. */
+    std::string yamlWhere(const std::string &source, const std::string &key, const YAML::Node &node);
+    /** @brief "SOURCE:LINE: key 'KEY' is unknown (did you mean 'K'?); known keys: ..." for an unknown @p key. */
+    std::string yamlUnknownKey(const std::string &source, const std::string &key, const YAML::Node &node,
+                               const std::vector<std::string> &known);
+    /** @brief A finite number, else CliError naming @p key. */
+    double yamlNumber(const std::string &source, const std::string &key, const YAML::Node &node);
+    /** @brief A non-negative integer <= @p max, else CliError naming @p key. */
+    unsigned long long yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
+                                   unsigned long long max);
+    /** @brief true or false, else CliError naming @p key. */
+    bool yamlBoolean(const std::string &source, const std::string &key, const YAML::Node &node);
+    /** @brief A list of 3 numbers, or one number for all three, else CliError naming @p key. */
+    Eigen::Vector3d yamlVector3(const std::string &source, const std::string &key, const YAML::Node &node);
+
+    /** @brief One handler per allowed key. */
+    using YamlHandlers = std::map<std::string, std::function<void(const YAML::Node &)>>;
+    /**
+     * @brief Strict map parsing: calls the handler of every key of the map @p node; an unknown key is a CliError
+     * naming it and @p source and suggesting the closest known key. @p what names the map in messages.
+     */
+    void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
+                      const YamlHandlers &handlers);
+    /** @brief Read and parse the YAML file @p path; CliError naming the file and line on failure. */
+    YAML::Node yamlLoadFile(const std::string &path);
+}  // namespace errt::cli

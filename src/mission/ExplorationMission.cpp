@@ -1,0 +1,313 @@
+#include <errt/mission/ExplorationMission.h>
+
+#include <errt/Exception.h>
+#include <errt/map/StatePosition.h>
+#include <errt/mission/DiscoverableSpace.h>
+#include <errt/mission/DiscoverySimulator.h>
+#include <errt/mission/PathFollower.h>
+#include <errt/mission/VehicleSimulator.h>
+#include <errt/nmpc/UavModel.h>
+#include <errt/sensor/LidarModel.h>
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+    /** Seed of the planner's call @p call of a mission with seed @p seed, in [1, 2^32 - 1]. */
+    std::uint64_t callSeed(std::uint64_t seed, std::size_t call)
+    {
+        constexpr std::uint64_t range = 0xfffffffeULL;
+        return 1 + ((seed % range) * 100003ULL + call) % range;
+    }
+
+    double percentile(std::vector<double> values, double q)
+    {
+        if (values.empty())
+            return 0.0;
+        std::sort(values.begin(), values.end());
+        // Nearest rank.
+        const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+        return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+    }
+
+    double pathLength(const std::vector<Eigen::Vector3d> &path)
+    {
+        double length = 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            length += (path[i] - path[i - 1]).norm();
+        return length;
+    }
+}  // namespace
+
+errt::ExplorationMission::ExplorationMission(const World &world, const MissionOptions &options)
+    : world_(world), options_(options)
+{
+    const std::string error = options_.validate();
+    if (!error.empty())
+        throw Exception(error);
+    if (options_.start)
+        start_ = *options_.start;
+    else if (world_.start())
+        start_ = *world_.start();
+    else
+        throw Exception("ExplorationMission: no start: the world has none and MissionOptions::start is empty");
+    if (!world_.bounds().contains(start_))
+    {
+        std::ostringstream out;
+        out << "ExplorationMission: the start (" << start_.transpose() << ") is outside the world";
+        throw Exception(out.str());
+    }
+    const auto &p = options_.planner;
+    LidarModel discoverySensor(p.rS + options_.discoveryMargin, p.thetaS, p.lS);
+    discoverable_ = std::make_shared<const DiscoverableSpace>(world_, discoverySensor, start_, p.robotRadius);
+}
+
+errt::ExplorationMission::~ExplorationMission() = default;
+
+errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
+{
+    using Clock = std::chrono::steady_clock;
+    const auto &params = options_.planner;
+    const auto model = std::make_shared<const UavModel>();
+    const auto discoverySensor =
+        std::make_shared<const LidarModel>(params.rS + options_.discoveryMargin, params.thetaS, params.lS);
+    discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);
+    log_ = MissionLog();
+
+    MissionSummary summary;
+    summary.discoverableVoxels = discoverable_->size();
+    summary.worldVoxels = discoverable_->voxelCount();
+
+    VehicleSimulator::Options vehicleOptions = options_.vehicle;
+    vehicleOptions.seed = options_.seed;
+    VehicleSimulator vehicle(model, world_, vehicleOptions, model->restState(start_));
+    PathFollower follower(model, options_.follower);
+    ExplorationProblem problem;
+
+    double charged = 0.0;  // planning time charged to the mission clock
+    const auto missionTime = [&] { return vehicle.time() + charged; };
+
+    // Coverage bookkeeping: thresholds are checked after every scan.
+    const auto noteCoverage = [&] {
+        const double c = discovery_->coverage();
+        if (std::isnan(summary.timeTo90) && c >= 0.9)
+        {
+            summary.timeTo90 = missionTime();
+            summary.distanceTo90 = vehicle.distance();
+        }
+        if (std::isnan(summary.timeTo100) && summary.discoverableVoxels > 0 &&
+            discovery_->discoveredCount() >= summary.discoverableVoxels)
+        {
+            summary.timeTo100 = missionTime();
+            summary.distanceTo100 = vehicle.distance();
+        }
+    };
+    const auto sampleCoverage = [&] {
+        MissionLog::CoverageSample s;
+        s.time = missionTime();
+        s.distance = vehicle.distance();
+        s.coverage = discovery_->coverage();
+        s.knownVoxels = discovery_->knownCount();
+        log_.coverage.push_back(s);
+    };
+    Eigen::Vector3d lastInput = model->hoverInput();
+    const auto sampleTrajectory = [&] {
+        MissionLog::TrajectorySample s;
+        s.time = missionTime();
+        s.flightTime = vehicle.time();
+        s.position = vehicle.trueState().head<3>();
+        s.velocity = vehicle.trueState().segment<3>(3);
+        s.input = lastInput;
+        log_.trajectory.push_back(s);
+    };
+
+    discovery_->revealAround(start_, options_.initialKnownRadius);
+    discovery_->observe(start_);
+    noteCoverage();
+    sampleCoverage();
+    sampleTrajectory();
+
+    std::vector<double> callTimes;
+    unsigned int failures = 0;
+    bool flying = false;             // a path is being followed
+    bool replannedInFlight = false;  // the current path already had its in-flight replan
+    double pathDeadline = 0.0;       // flight time after which the current path is abandoned
+    bool done = false;
+
+    // One planning call from the measured state; returns true when a path was selected and handed to the follower.
+    const auto plan = [&](bool inFlight) {
+        ExplorationProblem::Parameters p = params;
+        p.seed = callSeed(options_.seed, log_.plans.size());
+        // Retries after failures: more iterations (up to 8x), new seed.
+        p.iter = params.iter * (1u << std::min(failures, 3u));
+        const Eigen::VectorXd state = vehicle.measuredState();
+        const auto t0 = Clock::now();
+        const ExplorationProblem::Result result = problem.solve(discovery_->knownMap(), world_.bounds(), state, p);
+        const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+
+        MissionLog::PlanRecord record;
+        record.time = missionTime();
+        record.inFlight = inFlight;
+        record.outcome = result.outcome;
+        record.times = result.times;
+        record.goals = result.goals.size();
+        record.reached = static_cast<std::size_t>(std::count_if(result.candidates.begin(), result.candidates.end(),
+                                                                [](const Candidate &c) { return c.reached; }));
+        record.goalFallback = result.goalFallback;
+        record.iterations = p.iter;
+        record.coverage = discovery_->coverage();
+
+        callTimes.push_back(wall);
+        summary.planningTime += wall;
+        charged += options_.planningCharge < 0.0 ? wall : options_.planningCharge;
+        ++summary.planningCalls;
+        summary.inFlightReplans += inFlight ? 1 : 0;
+        summary.goalFallbacks += result.goalFallback ? 1 : 0;
+        summary.stageGoals += result.times.goals;
+        summary.stageTree += result.times.tree;
+        summary.stageImprove += result.times.improve;
+        summary.stageGain += result.times.gain;
+        summary.stageNmpc += result.times.nmpc;
+        summary.stageSelect += result.times.select;
+
+        bool selected = false;
+        if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2)
+        {
+            selected = true;
+            record.selectedLength = pathLength(result.path);
+            record.selectedGain = result.evaluations[static_cast<std::size_t>(result.selected)].gain;
+            MissionLog::CandidateSet set;
+            set.time = record.time;
+            for (std::size_t i = 0; i < result.candidates.size(); ++i)
+            {
+                const Candidate &c = result.candidates[i];
+                if (!c.reached || !c.path)
+                    continue;
+                const StatePosition position(*c.path->getSpaceInformation()->getStateSpace());
+                std::vector<Eigen::Vector3d> points;
+                for (const auto *s : c.path->getStates())
+                    points.push_back(position.position(s));
+                if (static_cast<int>(i) == result.selected)
+                    set.selected = static_cast<int>(set.paths.size());
+                set.paths.push_back(std::move(points));
+            }
+            log_.lastCandidates = std::move(set);
+            follower.setPath(result.path);
+            flying = true;
+            replannedInFlight = false;
+            pathDeadline =
+                vehicle.time() + options_.pathTimeoutFactor * record.selectedLength / options_.follower.speed + 5.0;
+            failures = 0;
+        }
+        else
+        {
+            ++summary.failedPlans;
+            if (result.outcome == ExplorationProblem::Outcome::ExplorationComplete)
+            {
+                summary.outcome = MissionSummary::Outcome::Complete;
+                summary.message = "no candidate goal exists in the known map: exploration complete";
+                done = true;
+            }
+            else if (!inFlight && ++failures >= options_.maxFailedPlans)
+            {
+                summary.outcome = MissionSummary::Outcome::Stalled;
+                std::ostringstream out;
+                out << options_.maxFailedPlans << " plans in a row selected no path (last: " << toString(result.outcome)
+                    << ": " << result.message << ")";
+                summary.message = out.str();
+                done = true;
+            }
+        }
+        log_.plans.push_back(record);
+        sampleCoverage();
+        if (progress)
+        {
+            summary.coverageFinal = discovery_->coverage();
+            summary.missionTime = missionTime();
+            summary.distance = vehicle.distance();
+            progress(log_, summary);
+        }
+        return selected;
+    };
+
+    double nextScan = options_.sensorPeriod;
+    double nextTrajectory = options_.trajectoryPeriod;
+    double nextCoverage = options_.coveragePeriod;
+    while (!done)
+    {
+        if (missionTime() >= options_.timeLimit)
+        {
+            summary.outcome = MissionSummary::Outcome::TimeLimit;
+            summary.message = "the time limit came first";
+            break;
+        }
+        if (!flying)
+        {
+            plan(false);
+            continue;
+        }
+        // Fly one control period.
+        lastInput = follower.control(vehicle.measuredState(), options_.controlPeriod);
+        vehicle.step(lastInput, options_.controlPeriod);
+        if (vehicle.contactCount() > 0)
+        {
+            summary.outcome = MissionSummary::Outcome::Collision;
+            summary.collisions = vehicle.contactCount();
+            std::ostringstream out;
+            out << "the vehicle touched the ground truth at (" << vehicle.trueState().head<3>().transpose() << ")";
+            summary.message = out.str();
+            sampleTrajectory();
+            break;
+        }
+        const double t = vehicle.time();
+        if (t + 1e-9 >= nextScan)
+        {
+            discovery_->observe(vehicle.trueState().head<3>());
+            noteCoverage();
+            nextScan += options_.sensorPeriod;
+        }
+        if (t + 1e-9 >= nextTrajectory)
+        {
+            sampleTrajectory();
+            nextTrajectory += options_.trajectoryPeriod;
+        }
+        if (t + 1e-9 >= nextCoverage)
+        {
+            sampleCoverage();
+            nextCoverage += options_.coveragePeriod;
+        }
+        const Eigen::VectorXd measured = vehicle.measuredState();
+        if (follower.finished(measured) || t > pathDeadline)
+        {
+            flying = false;
+            continue;
+        }
+        // In flight: once the path left is shorter than replanDistance, and at least half of the path is flown
+        // (short paths would otherwise be replanned as soon as they start).
+        if (!replannedInFlight && options_.replanDistance > 0.0 &&
+            follower.remainingLength() < std::min(options_.replanDistance, 0.5 * follower.pathLength()))
+        {
+            replannedInFlight = true;
+            plan(true);
+        }
+    }
+
+    summary.coverageFinal = discovery_->coverage();
+    summary.discoveredVoxels = discovery_->discoveredCount();
+    summary.knownVoxels = discovery_->knownCount();
+    summary.missionTime = missionTime();
+    summary.flightTime = vehicle.time();
+    summary.chargedPlanningTime = charged;
+    summary.distance = vehicle.distance();
+    summary.planningTimeP50 = percentile(callTimes, 0.5);
+    summary.planningTimeP95 = percentile(callTimes, 0.95);
+    summary.planningTimeMax = callTimes.empty() ? 0.0 : *std::max_element(callTimes.begin(), callTimes.end());
+    sampleCoverage();
+    return summary;
+}

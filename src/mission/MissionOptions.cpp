@@ -1,0 +1,70 @@
+#include <errt/mission/MissionOptions.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+    std::string bad(const char *name, double value, const char *bound)
+    {
+        std::ostringstream out;
+        out << "MissionOptions: '" << name << "' is " << value << "; it must be " << bound;
+        return out.str();
+    }
+
+    bool isFiniteValue(double v)
+    {
+        return std::isfinite(v);
+    }
+}  // namespace
+
+errt::ExplorationProblem::Parameters errt::MissionOptions::defaultPlanner()
+{
+    ExplorationProblem::Parameters p;
+    // Goals are sampled in a box around the vehicle first (falling back to the whole known map when it yields
+    // none), and not closer than the replanning distance, so that a new path leads somewhere new.
+    p.localBox = true;
+    p.localBoxHalfExtent = Eigen::Vector3d(p.rS + 2.0, p.rS + 2.0, p.rS + 2.0);
+    p.minGoalDistance = 1.0;
+    return p;
+}
+
+std::string errt::MissionOptions::validate() const
+{
+    const std::string plannerError = planner.validate();
+    if (!plannerError.empty())
+        return plannerError;
+    if (start && !start->allFinite())
+        return "MissionOptions: 'start' is not finite";
+    if (!(isFiniteValue(discoveryMargin) && discoveryMargin >= 0.0))
+        return bad("discovery_margin", discoveryMargin, "finite and >= 0");
+    if (!(isFiniteValue(initialKnownRadius) && initialKnownRadius >= 0.0))
+        return bad("initial_known_radius", initialKnownRadius, "finite and >= 0");
+    if (!(isFiniteValue(timeLimit) && timeLimit > 0.0))
+        return bad("time_limit", timeLimit, "finite and > 0");
+    if (!(isFiniteValue(replanDistance) && replanDistance >= 0.0))
+        return bad("replan_distance", replanDistance, "finite and >= 0");
+    if (!(isFiniteValue(controlPeriod) && controlPeriod > 0.0))
+        return bad("control_period", controlPeriod, "finite and > 0");
+    if (!(isFiniteValue(sensorPeriod) && sensorPeriod > 0.0))
+        return bad("sensor_period", sensorPeriod, "finite and > 0");
+    if (!(isFiniteValue(trajectoryPeriod) && trajectoryPeriod > 0.0))
+        return bad("trajectory_period", trajectoryPeriod, "finite and > 0");
+    if (!(isFiniteValue(coveragePeriod) && coveragePeriod > 0.0))
+        return bad("coverage_period", coveragePeriod, "finite and > 0");
+    if (!isFiniteValue(planningCharge))
+        return bad("planning_charge", planningCharge, "finite (negative = measured)");
+    if (maxFailedPlans == 0)
+        return "MissionOptions: 'max_failed_plans' is 0; it must be >= 1";
+    if (!(isFiniteValue(pathTimeoutFactor) && pathTimeoutFactor > 1.0))
+        return bad("path_timeout_factor", pathTimeoutFactor, "finite and > 1");
+    const std::string followerError = follower.validate();
+    if (!followerError.empty())
+        return followerError;
+    const std::string vehicleError = vehicle.validate();
+    if (!vehicleError.empty())
+        return vehicleError;
+    if (vehicle.bodyRadius > planner.robotRadius)
+        return bad("vehicle body_radius", vehicle.bodyRadius, "<= the planner's robot_radius");
+    return {};
+}

@@ -1,0 +1,183 @@
+#include <errt/Exception.h>
+#include <errt/mission/DiscoverableSpace.h>
+#include <errt/mission/DiscoverySimulator.h>
+#include <errt/mission/ExplorationMission.h>
+#include <errt/world/VoxelGrid.h>
+#include <errt/world/World.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+    /** Two 4 x 4 x 2 m rooms joined by a 1 m door, inside solid rock: 12 x 6 x 4 voxels of 1 m. */
+    errt::World twoRooms()
+    {
+        errt::VoxelGrid grid(Eigen::Vector3d::Zero(), 1.0, Eigen::Vector3i(12, 6, 4), errt::VoxelState::Occupied);
+        const auto carve = [&](int x0, int x1, int y0, int y1, int z0, int z1) {
+            for (int z = z0; z <= z1; ++z)
+                for (int y = y0; y <= y1; ++y)
+                    for (int x = x0; x <= x1; ++x)
+                        grid.setState(Eigen::Vector3i(x, y, z), errt::VoxelState::Free);
+        };
+        carve(1, 4, 1, 4, 1, 2);   // room A
+        carve(5, 6, 2, 2, 1, 1);   // door (1 x 1 m)
+        carve(7, 10, 1, 4, 1, 2);  // room B
+        return errt::World::fromGrid(grid, Eigen::Vector3d(2.5, 2.5, 1.5), "two rooms");
+    }
+
+    errt::MissionOptions fastOptions()
+    {
+        errt::MissionOptions o;
+        o.planner.nGoal = 10;
+        o.planner.iter = 400;
+        o.planner.nP = 20;
+        o.planningCharge = 0.1;  // reproducible mission clock
+        o.timeLimit = 600.0;
+        return o;
+    }
+}  // namespace
+
+TEST(ExplorationMission, ExploresTwoRoomsCompletely)
+{
+    errt::ExplorationMission mission(twoRooms(), fastOptions());
+    ASSERT_GT(mission.discoverable().size(), 0u);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Complete) << s.message;
+    EXPECT_EQ(s.collisions, 0u);
+    EXPECT_DOUBLE_EQ(s.coverageFinal, 1.0);
+    EXPECT_EQ(s.discoveredVoxels, s.discoverableVoxels);
+    ASSERT_TRUE(std::isfinite(s.timeTo90));
+    ASSERT_TRUE(std::isfinite(s.timeTo100));
+    EXPECT_LE(s.timeTo90, s.timeTo100);
+    EXPECT_LE(s.distanceTo90, s.distanceTo100);
+    EXPECT_LE(s.timeTo100, s.missionTime);
+    // Room B lies behind the door: the vehicle must have flown through it.
+    bool visitedB = false;
+    for (const auto &t : mission.log().trajectory)
+        visitedB = visitedB || t.position.x() > 7.0;
+    EXPECT_TRUE(visitedB);
+    EXPECT_GT(s.distance, 4.0);
+    EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
+    EXPECT_NEAR(s.chargedPlanningTime, 0.1 * static_cast<double>(s.planningCalls), 1e-9);
+    EXPECT_EQ(s.planningCalls, mission.log().plans.size());
+    EXPECT_LE(s.planningTimeP50, s.planningTimeP95);
+    EXPECT_LE(s.planningTimeP95, s.planningTimeMax);
+    // Coverage samples are in time order and never decrease.
+    const auto &cov = mission.log().coverage;
+    ASSERT_GE(cov.size(), 2u);
+    for (std::size_t i = 1; i < cov.size(); ++i)
+    {
+        EXPECT_GE(cov[i].time, cov[i - 1].time);
+        EXPECT_GE(cov[i].coverage, cov[i - 1].coverage);
+        EXPECT_GE(cov[i].knownVoxels, cov[i - 1].knownVoxels);
+    }
+    // The last plan is the one that found nothing left.
+    EXPECT_EQ(mission.log().plans.back().outcome, errt::ExplorationProblem::Outcome::ExplorationComplete);
+}
+
+TEST(ExplorationMission, SameSeedSameMission)
+{
+    const errt::World world = twoRooms();
+    errt::ExplorationMission a(world, fastOptions());
+    errt::ExplorationMission b(world, fastOptions());
+    const errt::MissionSummary sa = a.run();
+    const errt::MissionSummary sb = b.run();
+    EXPECT_EQ(sa.outcome, sb.outcome);
+    EXPECT_EQ(sa.planningCalls, sb.planningCalls);
+    EXPECT_EQ(sa.missionTime, sb.missionTime);
+    EXPECT_EQ(sa.distance, sb.distance);
+    EXPECT_EQ(sa.timeTo90, sb.timeTo90);
+    ASSERT_EQ(a.log().trajectory.size(), b.log().trajectory.size());
+    for (std::size_t i = 0; i < a.log().trajectory.size(); ++i)
+        ASSERT_EQ(a.log().trajectory[i].position, b.log().trajectory[i].position) << "sample " << i;
+}
+
+TEST(ExplorationMission, DifferentSeedsFlyDifferently)
+{
+    const errt::World world = twoRooms();
+    errt::MissionOptions o = fastOptions();
+    errt::ExplorationMission a(world, o);
+    o.seed = 2;
+    errt::ExplorationMission b(world, o);
+    a.run();
+    b.run();
+    ASSERT_FALSE(a.log().trajectory.empty());
+    ASSERT_FALSE(b.log().trajectory.empty());
+    bool differ = a.log().trajectory.size() != b.log().trajectory.size();
+    for (std::size_t i = 0; !differ && i < a.log().trajectory.size(); ++i)
+        differ = a.log().trajectory[i].position != b.log().trajectory[i].position;
+    EXPECT_TRUE(differ);
+}
+
+TEST(ExplorationMission, GoalSamplingFallsBackToTheWholeMap)
+{
+    errt::MissionOptions o = fastOptions();
+    // A local box smaller than a voxel around the vehicle holds no viewpoint once the start area is seen.
+    o.planner.localBoxHalfExtent = Eigen::Vector3d(0.3, 0.3, 0.3);
+    errt::ExplorationMission mission(twoRooms(), o);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_GT(s.goalFallbacks, 0u);
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Complete) << s.message;
+}
+
+TEST(ExplorationMission, CompleteAtOnceWhenEverythingIsKnown)
+{
+    errt::MissionOptions o = fastOptions();
+    o.initialKnownRadius = 50.0;
+    errt::ExplorationMission mission(twoRooms(), o);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Complete);
+    EXPECT_EQ(s.planningCalls, 1u);
+    EXPECT_EQ(s.flightTime, 0.0);
+    EXPECT_EQ(s.distance, 0.0);
+}
+
+TEST(ExplorationMission, StopsAtTheTimeLimit)
+{
+    errt::MissionOptions o = fastOptions();
+    o.timeLimit = 4.0;
+    errt::ExplorationMission mission(twoRooms(), o);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::TimeLimit);
+    EXPECT_GE(s.missionTime, 4.0);
+    EXPECT_LT(s.missionTime, 4.0 + 0.1 + o.controlPeriod + 1e-9);
+    EXPECT_LT(s.coverageFinal, 1.0);
+    EXPECT_TRUE(std::isnan(s.timeTo100));
+}
+
+TEST(ExplorationMission, BadInputIsAClearError)
+{
+    const errt::World world = twoRooms();
+    errt::MissionOptions o = fastOptions();
+    o.start = Eigen::Vector3d(0.5, 0.5, 0.5);  // in the rock
+    EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
+    o.start = Eigen::Vector3d(40.0, 2.5, 1.5);  // outside the world
+    try
+    {
+        errt::ExplorationMission mission(world, o);
+        FAIL() << "no exception";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    }
+    o = fastOptions();
+    o.timeLimit = 0.0;
+    try
+    {
+        errt::ExplorationMission mission(world, o);
+        FAIL() << "no exception";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("time_limit"), std::string::npos) << e.what();
+    }
+    o = fastOptions();
+    o.planner.iter = 0;
+    EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
+    o = fastOptions();
+    o.vehicle.bodyRadius = 0.45;  // larger than the planner's robot
+    EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
+}

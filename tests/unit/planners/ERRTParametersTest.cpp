@@ -1,0 +1,194 @@
+// ERRT's declared parameters: every Table I and practical parameter, ranges equal to the validation bounds.
+
+#include <errt/Exception.h>
+#include <errt/planners/ERRT.h>
+#include <errt/planners/ExplorationParameters.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+
+namespace
+{
+    ob::SpaceInformationPtr space3()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        space->setBounds(0.0, 10.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        return si;
+    }
+
+    /** Collects OMPL's warnings while alive. */
+    class Capture : public ompl::msg::OutputHandler
+    {
+    public:
+        Capture() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
+        ~Capture() override { ompl::msg::useOutputHandler(previous_); }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level >= ompl::msg::LOG_WARN)
+                text_ += text + "\n";
+        }
+        const std::string &text() const { return text_; }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        std::string text_;
+    };
+
+    const std::vector<std::string> kTableI{"n_goal", "r_s", "theta_s", "l_s",  "K_d",
+                                           "K_nu",   "Q_u", "Q_du",    "iter", "g_res"};
+    const std::vector<std::string> kPractical{
+        "K_a",  "n_p",     "range",     "goal_radius",           "interpolation_spacing", "robot_radius",
+        "seed", "pruning", "local_box", "local_box_half_extent", "min_goal_distance",     "iterations"};
+
+    std::string format(double v)
+    {
+        std::ostringstream out;
+        out.precision(17);
+        out << v;
+        return out.str();
+    }
+}  // namespace
+
+TEST(ERRTParameters, EveryTableIAndPracticalParameterIsDeclaredWithARange)
+{
+    errt::ERRT planner(space3());
+    std::map<std::string, std::string> values;
+    planner.params().getParams(values);
+    for (const auto *names : {&kTableI, &kPractical})
+        for (const std::string &name : *names)
+        {
+            ASSERT_TRUE(planner.params().hasParam(name)) << name;
+            EXPECT_FALSE(planner.params()[name].getRangeSuggestion().empty()) << name;
+            EXPECT_EQ(values.count(name), 1u) << name;
+        }
+    EXPECT_EQ(values.at("n_goal"), "40");
+    EXPECT_EQ(values.at("Q_u"), "2 2 2");
+    EXPECT_EQ(values.at("iter"), "1500");
+    EXPECT_TRUE(planner.getPlannerProgressProperties().count("information gain REAL"));
+    EXPECT_EQ(planner.getPlannerProgressProperties().at("information gain REAL")(), "nan");
+}
+
+TEST(ERRTParameters, DeclaredRangesAreExactlyTheAcceptedIntervals)
+{
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // the rejected sets below warn
+    errt::ERRT planner(space3());
+    std::size_t checked = 0;
+    for (const auto *names : {&kTableI, &kPractical})
+        for (const std::string &name : *names)
+        {
+            if (name == "range")
+                continue;  // RRT*'s own parameter (0 = automatic)
+            const std::string range = planner.params()[name].getRangeSuggestion();
+            if (range == "0,1")
+                continue;  // booleans
+            double lo = 0.0, step = 0.0, hi = 0.0;
+            char c1 = 0, c2 = 0;
+            std::istringstream in(range);
+            ASSERT_TRUE(in >> lo >> c1 >> step >> c2 >> hi) << name << ": " << range;
+            const std::string before = planner.params()[name].getValue();
+            EXPECT_TRUE(planner.params().setParam(name, format(lo))) << name << " = " << lo;
+            EXPECT_TRUE(planner.params().setParam(name, format(hi))) << name << " = " << hi;
+            EXPECT_FALSE(planner.params().setParam(name, format(hi + step))) << name << " = " << hi + step;
+            EXPECT_FALSE(planner.params().setParam(name, format(lo - step))) << name << " = " << lo - step;
+            EXPECT_TRUE(planner.params().setParam(name, before)) << name;
+            EXPECT_EQ(planner.params()[name].getValue(), before) << name;
+            ++checked;
+        }
+    ompl::msg::setLogLevel(level);
+    EXPECT_EQ(checked, kTableI.size() + kPractical.size() - 3);  // range, pruning, local_box
+}
+
+TEST(ERRTParameters, OutOfRangeIsRejectedWithAMessageNamingTheParameter)
+{
+    errt::ERRT planner(space3());
+    Capture capture;
+    EXPECT_FALSE(planner.params().setParam("K_d", "-1"));
+    EXPECT_NE(capture.text().find("parameter 'K_d' is -1; it must be in [0, 1e+06]"), std::string::npos)
+        << capture.text();
+    EXPECT_EQ(planner.getExplorationParameters().kD, 1.0);  // unchanged
+    EXPECT_FALSE(planner.params().setParam("theta_s", "4"));
+    EXPECT_NE(capture.text().find("'theta_s'"), std::string::npos) << capture.text();
+    EXPECT_FALSE(planner.params().setParam("Q_u", "1 2"));
+    EXPECT_NE(capture.text().find("'Q_u' needs 3 numbers or one"), std::string::npos) << capture.text();
+    EXPECT_TRUE(planner.params().setParam("Q_du", "0"));      // Q_u = 2 keeps Q_u + Q_du > 0
+    EXPECT_FALSE(planner.params().setParam("Q_u", "0 1 1"));  // entry 0 would be 0 + 0
+    EXPECT_NE(capture.text().find("'Q_u + Q_du'"), std::string::npos) << capture.text();
+    EXPECT_EQ(planner.getExplorationParameters().qU, Eigen::Vector3d(2, 2, 2));
+    EXPECT_FALSE(planner.params().setParam("n_goal", "0"));
+    EXPECT_FALSE(planner.params().setParam("seed", "0"));
+    EXPECT_THROW(planner.params().setParam("r_s", "abc"), std::runtime_error);  // OMPL's own parsing
+    EXPECT_EQ(planner.getExplorationParameters().rS, 6.0);
+    EXPECT_TRUE(planner.params().setParam("Q_u", "1 2 3"));
+    EXPECT_EQ(planner.getExplorationParameters().qU, Eigen::Vector3d(1, 2, 3));
+    EXPECT_TRUE(planner.params().setParam("local_box", "1"));
+    EXPECT_TRUE(planner.getExplorationParameters().localBox);
+
+    // The C++ setters throw errt::Exception with the same message.
+    try
+    {
+        planner.setIterations(0);
+        ADD_FAILURE() << "iter = 0 accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("parameter 'iter' is 0; it must be in [1, 100000000]"), std::string::npos)
+            << e.what();
+    }
+    errt::ExplorationParameters bad;
+    bad.kNu = std::nan("");
+    try
+    {
+        planner.setExplorationParameters(bad);
+        ADD_FAILURE() << "K_nu = NaN accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'K_nu'"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ERRTParameters, ExplorationParametersRoundTripAndDriveTheTreeSettings)
+{
+    errt::ERRT planner(space3());
+    errt::ExplorationParameters p;
+    p.nGoal = 12;
+    p.rS = 8.0;
+    p.kNu = 0.25;
+    p.iter = 321;
+    p.range = 2.5;
+    p.interpolationSpacing = 0.5;
+    p.localBox = true;
+    p.localBoxHalfExtent = Eigen::Vector3d(4, 5, 6);
+    p.minGoalDistance = 1.5;
+    planner.setExplorationParameters(p);
+    const errt::ExplorationParameters q = planner.getExplorationParameters();
+    EXPECT_EQ(q.nGoal, 12u);
+    EXPECT_EQ(q.rS, 8.0);
+    EXPECT_EQ(q.kNu, 0.25);
+    EXPECT_EQ(q.localBoxHalfExtent, Eigen::Vector3d(4, 5, 6));
+    EXPECT_EQ(q.minGoalDistance, 1.5);
+    EXPECT_EQ(planner.getIterations(), 321u);
+    EXPECT_EQ(planner.getRange(), 2.5);
+    EXPECT_EQ(planner.getInterpolationSpacing(), 0.5);
+    EXPECT_EQ(planner.params()["iter"].getValue(), "321");
+    EXPECT_EQ(planner.params()["iterations"].getValue(), "321");
+    EXPECT_EQ(planner.params()["local_box_half_extent"].getValue(), "4 5 6");
+    EXPECT_TRUE(planner.params().setParam("range", "3"));
+    EXPECT_EQ(planner.getExplorationParameters().range, 3.0);
+}

@@ -1,0 +1,305 @@
+// ExplorationObjective (the combined MultiOptimizationObjective), ERRT's objective-driven evaluation and its
+// termination, and the goal-sampling parameters of ExplorationProblem, on the paper cave.
+
+#include <errt/Exception.h>
+#include <errt/exploration/GoalGenerator.h>
+#include <errt/exploration/InformationGain.h>
+#include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/PlanningMap.h>
+#include <errt/map/VoxelMotionValidator.h>
+#include <errt/nmpc/NmpcSolver.h>
+#include <errt/nmpc/UavModel.h>
+#include <errt/objectives/ExplorationObjective.h>
+#include <errt/planners/ERRT.h>
+#include <errt/planners/ExplorationEvaluator.h>
+#include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/MultiGoalRegion.h>
+#include <errt/sensor/LidarModel.h>
+#include <errt/sensor/SensorVisibility.h>
+#include <errt/world/CaveGenerator.h>
+#include <errt/world/World.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <octomap/OcTree.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+
+namespace
+{
+    struct Cave
+    {
+        std::shared_ptr<errt::World> world;
+        std::shared_ptr<const octomap::OcTree> known;
+        Eigen::Vector3d start;
+
+        explicit Cave(std::uint64_t seed)
+        {
+            world = std::make_shared<errt::World>(errt::CaveGenerator(errt::CaveOptions::paperCave(seed)).generate());
+            known = world->partiallyKnown(0.3);
+            start = *world->start();
+        }
+    };
+
+    errt::ExplorationProblem::Parameters testParameters(std::uint64_t seed)
+    {
+        errt::ExplorationProblem::Parameters p;
+        p.iter = 1000;
+        p.nGoal = 20;
+        p.nP = 20;
+        p.seed = seed;
+        return p;
+    }
+
+    /** The pieces ExplorationProblem builds (defaults: octree resolution, robot radius 0.4, default lidar). */
+    struct CaveSetup
+    {
+        std::shared_ptr<const errt::PlanningMap> map;
+        std::shared_ptr<const errt::SensorVisibility> visibility;
+        std::shared_ptr<const errt::InformationGain> gain;
+        errt::NmpcSolverPtr solver;
+        ob::SpaceInformationPtr si;
+
+        CaveSetup(const Cave &cave, unsigned int horizon)
+        {
+            errt::PlanningMap::Options o;
+            o.robotRadius = 0.4;
+            o.unknownIsObstacle = true;
+            map = std::make_shared<const errt::PlanningMap>(cave.known, cave.world->bounds(), o);
+            visibility =
+                std::make_shared<const errt::SensorVisibility>(map, std::make_shared<const errt::LidarModel>());
+            gain = std::make_shared<const errt::InformationGain>(visibility);
+            errt::NmpcOptions n;
+            n.horizon = horizon;
+            solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);
+            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+            ob::RealVectorBounds b(3);
+            for (unsigned int i = 0; i < 3; ++i)
+            {
+                b.setLow(i, cave.world->bounds().min[i]);
+                b.setHigh(i, cave.world->bounds().max[i]);
+            }
+            space->setBounds(b);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, map));
+            si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(si, map));
+            si->setup();
+        }
+
+        /** A problem from the cave's start toward 20 generated goals, with @p objective. */
+        ob::ProblemDefinitionPtr problem(const Cave &cave, const ob::OptimizationObjectivePtr &objective) const
+        {
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::ScopedState<ob::RealVectorStateSpace> s(si);
+            for (unsigned int i = 0; i < 3; ++i)
+                s[i] = cave.start[i];
+            pdef->addStartState(s);
+            errt::GoalGenerator::Options g;
+            g.goalCount = 20;
+            const auto goals = errt::GoalGenerator(visibility, g).generate(cave.start, 3);
+            auto region = std::make_shared<errt::MultiGoalRegion>(si);
+            for (const Eigen::Vector3d &p : goals.goals)
+            {
+                for (unsigned int i = 0; i < 3; ++i)
+                    s[i] = p[i];
+                region->addGoal(s.get(), 0.5);
+            }
+            pdef->setGoal(region);
+            pdef->setOptimizationObjective(objective);
+            return pdef;
+        }
+    };
+}  // namespace
+
+TEST(ExplorationObjective, IsAMultiObjectiveWhoseTreeCostIsTheWeightedLength)
+{
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    const errt::ExplorationObjective objective(setup.si, setup.gain, setup.solver, x0, 2.0, 0.5, 3.0);
+    const ob::MultiOptimizationObjective &multi = objective;  // is-a
+    ASSERT_EQ(multi.getObjectiveCount(), 3u);
+    EXPECT_EQ(objective.getDistanceWeight(), 2.0);
+    EXPECT_EQ(objective.getGainWeight(), 0.5);
+    EXPECT_EQ(objective.getActuationWeight(), 3.0);
+    EXPECT_TRUE(multi.isLocked());
+    ob::ScopedState<ob::RealVectorStateSpace> a(setup.si), b(setup.si);
+    for (unsigned int i = 0; i < 3; ++i)
+        a[i] = b[i] = cave.start[i];
+    b[0] += 1.5;
+    EXPECT_DOUBLE_EQ(objective.motionCost(a.get(), b.get()).value(), 3.0);  // K_d * 1.5, gain and J_a add 0
+    EXPECT_EQ(objective.stateCost(a.get()).value(), 0.0);
+    EXPECT_FALSE(objective.isSatisfied(ob::Cost(-1e300)));  // no tree cost ends the tree early
+    EXPECT_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, -1.0), errt::Exception);
+    EXPECT_THROW(errt::ExplorationObjective(setup.si, nullptr, setup.solver, x0), errt::Exception);
+}
+
+TEST(ExplorationObjective, PathLevelTotalEqualsTheEvaluatorsTotalOnARealPlan)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const auto params = testParameters(3);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    const auto r = problem.solve(cave.known, cave.world->bounds(), x0, params);
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+    CaveSetup setup(cave, params.nP);
+    const errt::ExplorationObjective objective(setup.si, setup.gain, setup.solver, x0, params.kD, params.kNu,
+                                               params.kA);
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < r.candidates.size(); ++i)
+    {
+        const auto &e = r.evaluations[i];
+        if (!e.solved())
+            continue;
+        const errt::ExplorationObjective::Terms t = objective.evaluatePath(*r.candidates[i].path);
+        EXPECT_EQ(t.gain, e.gain) << i;
+        EXPECT_EQ(t.length, e.length) << i;
+        EXPECT_EQ(t.lowerBound(), e.lowerBound) << i;
+        EXPECT_DOUBLE_EQ(t.actuation, e.actuation) << i;
+        EXPECT_DOUBLE_EQ(t.total, e.total) << i;
+        EXPECT_EQ(r.candidates[i].informationGain, static_cast<double>(e.gain)) << i;
+        ++compared;
+    }
+    EXPECT_GE(compared, 1u);
+    const auto &selected = r.candidates[static_cast<std::size_t>(r.selected)];
+    EXPECT_DOUBLE_EQ(objective.pathTotal(*selected.path).value(), selected.cost);
+}
+
+TEST(ExplorationObjective, ERRTSelectsByTheObjectiveAsTheEvaluatorDoesAndReportsTheTotal)
+{
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 0.5);
+    ompl::RNG::setSeed(21);
+    const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
+    auto planner = std::make_shared<errt::ERRT>(setup.si);
+    planner->setIterations(1000);
+    planner->setRange(1.5);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    ASSERT_EQ(planner->ob::Planner::solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(planner->wasInterrupted());
+    const int selected = planner->getSelected();
+    ASSERT_GE(selected, 0);
+
+    // The same candidates through ExplorationEvaluator (pruned) select the same one with the same total.
+    errt::ExplorationEvaluator::Options o;
+    o.gainWeight = 0.5;
+    errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, x0, o);
+    std::vector<errt::Candidate> again = planner->getCandidates();
+    evaluator.evaluate(again);
+    EXPECT_EQ(evaluator.getSelected(), selected);
+    const auto &best = planner->getCandidates()[static_cast<std::size_t>(selected)];
+    EXPECT_DOUBLE_EQ(best.cost, evaluator.getEvaluations()[static_cast<std::size_t>(selected)].total);
+    EXPECT_EQ(best.informationGain,
+              static_cast<double>(evaluator.getEvaluations()[static_cast<std::size_t>(selected)].gain));
+
+    // The reported solution carries the path-level total; the progress properties report it and the gain.
+    const std::vector<ob::PlannerSolution> solutions = pdef->getSolutions();
+    ASSERT_EQ(solutions.size(), 1u);
+    EXPECT_TRUE(solutions[0].optimized_ == false);  // a -infinity threshold is never satisfied
+    EXPECT_DOUBLE_EQ(solutions[0].cost_.value(), best.cost);
+    // The properties print 10 significant digits.
+    EXPECT_NEAR(std::stod(planner->getPlannerProgressProperties().at("best cost REAL")()), best.cost,
+                1e-8 * std::max(1.0, std::abs(best.cost)));
+    EXPECT_EQ(std::stod(planner->getPlannerProgressProperties().at("information gain REAL")()), best.informationGain);
+    EXPECT_GT(best.informationGain, 0.0);
+}
+
+TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
+{
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    // K_nu small: the lower bounds prune little, so an unbounded evaluation would solve many NMPCs.
+    auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 0.01);
+    ompl::RNG::setSeed(22);
+    const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
+    auto planner = std::make_shared<errt::ERRT>(setup.si);
+    planner->setIterations(1000);
+    planner->setRange(1.5);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const errt::ERRT *p = planner.get();
+    // Fires when the tree is done: one candidate is improved and solved, no other.
+    const ob::PlannerTerminationCondition ptc([p] { return p->numIterations() >= 1000; });
+    const ompl::time::point start = ompl::time::now();
+    ASSERT_EQ(planner->solve(ptc), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - start), 30.0);  // generous
+    EXPECT_TRUE(planner->wasInterrupted());
+    std::size_t finite = 0, reached = 0;
+    for (const auto &c : planner->getCandidates())
+    {
+        reached += c.reached ? 1 : 0;
+        finite += std::isfinite(c.cost) ? 1 : 0;
+    }
+    EXPECT_GT(reached, 1u);
+    EXPECT_EQ(finite, 1u);
+    EXPECT_TRUE(std::isfinite(planner->getCandidates()[static_cast<std::size_t>(planner->getSelected())].cost));
+
+    // A wall-clock budget ends a call whose tree alone would take hours; at least one candidate is evaluated.
+    planner->clear();
+    planner->setIterations(100000000);
+    const ompl::time::point t0 = ompl::time::now();
+    const ob::PlannerStatus status = planner->ob::Planner::solve(0.5);
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - t0), 30.0);  // generous
+    if (planner->getGoalsReached() > 0)
+        EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
+                    planner->getOutcome() == errt::ERRT::Outcome::NoGoalReached);
+}
+
+TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto p = testParameters(4);
+    p.iter = 50;
+    p.minGoalDistance = 3.0;
+    auto r = problem.solve(cave.known, cave.world->bounds(), x0, p);
+    ASSERT_FALSE(r.goals.empty()) << r.message;
+    for (const Eigen::Vector3d &g : r.goals)
+        EXPECT_GE((g - cave.start).norm(), 3.0);
+    EXPECT_FALSE(r.goalFallback);
+
+    p.localBox = true;
+    p.localBoxHalfExtent = Eigen::Vector3d(4.0, 4.0, 4.0);
+    r = problem.solve(cave.known, cave.world->bounds(), x0, p);
+    ASSERT_FALSE(r.goals.empty()) << r.message;
+    EXPECT_FALSE(r.goalFallback);
+    for (const Eigen::Vector3d &g : r.goals)
+        EXPECT_LE(((g - cave.start).cwiseAbs() - p.localBoxHalfExtent).maxCoeff(), 1e-9) << g.transpose();
+
+    // No point of a 4 m box is 8 m from the robot: the whole map is sampled.
+    p.minGoalDistance = 8.0;
+    r = problem.solve(cave.known, cave.world->bounds(), x0, p);
+    EXPECT_TRUE(r.goalFallback);
+    for (const Eigen::Vector3d &g : r.goals)
+        EXPECT_GE((g - cave.start).norm(), 8.0);
+
+    p.minGoalDistance = -1.0;
+    try
+    {
+        problem.solve(cave.known, cave.world->bounds(), x0, p);
+        ADD_FAILURE() << "min_goal_distance = -1 accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'min_goal_distance'"), std::string::npos) << e.what();
+    }
+}
