@@ -6,6 +6,8 @@ add_executable(errt_micro_benchmarks
   ExplorationBenchmarks.cpp
   WorldBenchmarks.cpp
   NmpcBenchmarks.cpp
+  PlannerScalingBenchmarks.cpp
+  BaselineBenchmarks.cpp
 )
 target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark benchmark::benchmark_main

@@ -6,6 +6,8 @@ target_sources(errt PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ExplorationEvaluator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ExplorationParameters.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ExplorationProblem.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/NBVPlanner.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/FrontierSelector.cpp
 )
 
 # The planner presets (`errt plan --config greedy|conservative`; embedded in the CLI as well).

@@ -74,6 +74,12 @@ errt_add_test(test_exploration_planner
   unit/planners/ExplorationObjectiveTest.cpp
 )
 target_compile_definitions(test_exploration_planner PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# baselines: the NBV-style planner and the frontier + RRT* policy
+errt_add_test(test_baselines
+  unit/planners/NBVPlannerTest.cpp
+  unit/planners/FrontierSelectorTest.cpp
+)
+target_compile_definitions(test_baselines PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # `errt plan` end to end on the shipped partial cave map (tests/cli/PlanCliTest.cmake).
 foreach(case json rrtstar missing_map start_outside start_unknown config_preset config_file config_unknown_key
              config_out_of_range config_wrong_type)
@@ -92,12 +98,40 @@ errt_add_test(test_mission
   unit/mission/ExplorationMissionTest.cpp
 )
 # `errt explore` end to end on tests/data/two_rooms.bt (tests/cli/ExploreCliTest.cmake).
-foreach(case complete pictures missing_world corrupt_world start_in_obstacle start_outside bad_tuning)
+foreach(case complete pictures missing_world corrupt_world start_in_obstacle start_outside bad_tuning
+             mesh_no_triangles mesh_world unknown_mission_key)
   add_test(NAME cli_explore_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_explore_${case} -DCASE=${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/ExploreCliTest.cmake)
   set_tests_properties(cli_explore_${case} PROPERTIES TIMEOUT 300 LABELS cli)
+endforeach()
+# `errt bench exploration` and `errt bench merge` on tests/data/two_rooms.bt (tests/cli/BenchCliTest.cmake).
+foreach(case shards_merge outputs bad_shard unknown_planner bad_tuning)
+  add_test(NAME cli_bench_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench_${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchCliTest.cmake)
+  set_tests_properties(cli_bench_${case} PROPERTIES TIMEOUT 300 LABELS cli)
+endforeach()
+
+# bench
+# The exploration snapshots of `errt bench planning` (benchmarks/data), regenerated and compared, and
+# ExplorationProblem::buildSetup(), the problem every benchmarked planner runs on.
+errt_add_test(test_bench
+  unit/bench/SnapshotDataTest.cpp
+  unit/bench/BuildSetupTest.cpp
+)
+target_link_libraries(test_bench PRIVATE yaml-cpp)
+target_compile_definitions(test_bench PRIVATE ERRT_SNAPSHOT_DIR="${PROJECT_SOURCE_DIR}/benchmarks/data"
+  ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# `errt bench planning` end to end: a tiny OMPL Benchmark, its .log parsed (tests/cli/BenchPlanningCliTest.cmake).
+foreach(case log snapshots bad_input)
+  add_test(NAME cli_bench_planning_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DCASE=${case}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench_planning_${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchPlanningCliTest.cmake)
+  set_tests_properties(cli_bench_planning_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 
 # cli

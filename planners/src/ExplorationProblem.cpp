@@ -16,6 +16,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -318,4 +319,118 @@ const char *errt::toString(ExplorationProblem::Outcome outcome)
             return "invalid_start";
     }
     return "unknown";
+}
+
+errt::ExplorationProblem::Setup errt::ExplorationProblem::buildSetup(std::shared_ptr<const octomap::OcTree> tree,
+                                                                     const Bounds &bounds, const Eigen::VectorXd &state,
+                                                                     const Parameters &parameters)
+{
+    // The same checks and the same construction as solve(), stopping before the planner.
+    const std::string error = parameters.validate();
+    if (!error.empty())
+        throw Exception("ExplorationProblem: " + error);
+    if (!tree)
+        throw Exception("ExplorationProblem: the map is null");
+    if (!bounds.isValid())
+        throw Exception("ExplorationProblem: the bounds are not finite or empty (max must exceed min on every axis)");
+    if (state.size() != 8)
+        throw Exception("ExplorationProblem: the measured state has " + std::to_string(state.size()) +
+                        " entries; the UAV model needs 8 [p, v, roll, pitch]");
+    if (!state.allFinite())
+        throw Exception("ExplorationProblem: the measured state is not finite");
+    const Eigen::Vector3d robot = state.head<3>();
+
+    Setup setup;
+    setup.parameters = parameters;
+    setup.state = state;
+
+    PlanningMap::Options mapOptions;
+    mapOptions.resolution = parameters.gRes;
+    mapOptions.robotRadius = parameters.robotRadius;
+    mapOptions.unknownIsObstacle = true;
+    setup.map = std::make_shared<const PlanningMap>(tree, bounds, mapOptions);
+
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds spaceBounds(3);
+    for (unsigned int i = 0; i < 3; ++i)
+    {
+        spaceBounds.setLow(i, bounds.min[i]);
+        spaceBounds.setHigh(i, bounds.max[i]);
+    }
+    space->setBounds(spaceBounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    setup.simpleSetup = std::make_shared<og::SimpleSetup>(si);
+    // Seeded after the SimpleSetup (its path simplifier draws from OMPL's seed sequence): planners constructed next
+    // draw the same samples for the same inputs.
+    {
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
+        ompl::msg::setLogLevel(level);
+    }
+    si->setStateValidityChecker(std::make_shared<OctoMapValidityChecker>(si, setup.map));
+    si->setMotionValidator(std::make_shared<VoxelMotionValidator>(si, setup.map));
+    si->setup();
+
+    ob::ScopedState<ob::RealVectorStateSpace> startState(si);
+    for (unsigned int i = 0; i < 3; ++i)
+        startState[i] = robot[i];
+    if (!si->isValid(startState.get()))
+    {
+        setup.outcome = Outcome::InvalidStart;
+        std::ostringstream out;
+        out << "the robot at (" << robot.x() << ", " << robot.y() << ", " << robot.z() << ") is not a valid state "
+            << (!bounds.contains(robot) ? "(outside the bounds)" : "(in collision or in unknown space)");
+        setup.message = out.str();
+        return setup;
+    }
+    setup.simpleSetup->setStartState(startState);
+
+    const auto lidar = std::make_shared<const LidarModel>(parameters.rS, parameters.thetaS, parameters.lS);
+    setup.visibility = std::make_shared<const SensorVisibility>(setup.map, lidar);
+    GoalGenerator::Options goalOptions;
+    goalOptions.goalCount = parameters.nGoal;
+    goalOptions.minRobotDistance = parameters.minGoalDistance;
+    goalOptions.useLocalBox = parameters.localBox;
+    goalOptions.localBoxHalfExtent = parameters.localBoxHalfExtent;
+    setup.goals = GoalGenerator(setup.visibility, goalOptions).generate(robot, parameters.seed);
+    setup.gain = std::make_shared<const InformationGain>(setup.visibility);
+    if (setup.goals.status == GoalGenerator::Status::NoGoalExists || setup.goals.goals.empty())
+    {
+        setup.outcome = setup.goals.status == GoalGenerator::Status::NoGoalExists ? Outcome::ExplorationComplete
+                                                                                  : Outcome::NoCandidate;
+        setup.message = setup.goals.status == GoalGenerator::Status::NoGoalExists
+                            ? "exploration complete: no free point of the map sees unknown space"
+                            : "no goal: every viewpoint is closer to the robot than min_goal_distance";
+        return setup;
+    }
+    setup.goalRegion = std::make_shared<MultiGoalRegion>(si);
+    for (const Eigen::Vector3d &g : setup.goals.goals)
+    {
+        ob::ScopedState<ob::RealVectorStateSpace> s(si);
+        for (unsigned int i = 0; i < 3; ++i)
+            s[i] = g[i];
+        setup.goalRegion->addGoal(s.get(), parameters.goalRadius);
+    }
+    setup.simpleSetup->setGoal(setup.goalRegion);
+
+    NmpcOptions nmpcOptions;
+    nmpcOptions.horizon = parameters.nP;
+    nmpcOptions.inputWeights = parameters.qU;
+    nmpcOptions.inputRateWeights = parameters.qDu;
+    if (!solver_)
+        solver_ = std::make_shared<NmpcSolver>(std::make_shared<const UavModel>(), nmpcOptions);
+    else
+        solver_->setOptions(nmpcOptions);
+    ExplorationEvaluator::Options evaluatorOptions;
+    evaluatorOptions.distanceWeight = parameters.kD;
+    evaluatorOptions.gainWeight = parameters.kNu;
+    evaluatorOptions.actuationWeight = parameters.kA;
+    evaluatorOptions.pruning = parameters.pruning;
+    setup.evaluator = std::make_shared<ExplorationEvaluator>(setup.gain, solver_, state, evaluatorOptions);
+    setup.objective = std::make_shared<ExplorationObjective>(si, setup.gain, solver_, state, parameters.kD,
+                                                             parameters.kNu, parameters.kA);
+    setup.simpleSetup->setOptimizationObjective(setup.objective);
+    setup.ready = true;
+    return setup;
 }

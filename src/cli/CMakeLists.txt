@@ -16,6 +16,9 @@ add_executable(errt_cli
   MissionConfig.cpp
   MissionOutputs.cpp
   ExploreCommand.cpp
+  BenchPlanning.cpp
+  BenchCommand.cpp
+  BenchExploration.cpp
 )
 set_target_properties(errt_cli PROPERTIES OUTPUT_NAME errt)
 target_link_libraries(errt_cli PRIVATE errt::errt nlohmann_json::nlohmann_json CLI11::CLI11 yaml-cpp errt_build_options)
@@ -33,8 +36,16 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 configure_file(PlannerPresets.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/PlannerPresets.h @ONLY)
 target_include_directories(errt_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# The mission pictures are drawn by plot_mission.py (Debian's python3 + matplotlib): found next to the sources in
-# the build tree, or in share/errt/scripts once installed.
-install(PROGRAMS plot_mission.py DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/scripts)
+# The mission pictures are drawn by plot_mission.py, the benchmark's by plot_bench.py (Debian's python3 +
+# matplotlib): found next to the sources in the build tree, or in share/errt/scripts once installed.
+install(PROGRAMS plot_mission.py plot_bench.py DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/scripts)
 target_compile_definitions(errt_cli PRIVATE ERRT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ERRT_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/scripts")
+
+# `errt bench planning` reads the exploration snapshots (benchmarks/data: index snapshots.yaml and the .bt maps) from
+# the source tree, or from share/errt/snapshots once installed.
+install(FILES ${PROJECT_SOURCE_DIR}/benchmarks/data/snapshots.yaml ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known10.bt
+  ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known30.bt ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known60.bt
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/snapshots)
+target_compile_definitions(errt_cli PRIVATE ERRT_SNAPSHOT_DIR="${PROJECT_SOURCE_DIR}/benchmarks/data"
+  ERRT_INSTALLED_SNAPSHOT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/snapshots")

@@ -17,4 +17,6 @@ namespace errt::cli
     void registerPlanCommand(CLI::App &app);
     /** @brief Register `errt explore` (an exploration mission in simulation). */
     void registerExploreCommand(CLI::App &app);
+    /** @brief Register `errt bench ...` (exploration, merge). */
+    void registerBenchCommand(CLI::App &app);
 }  // namespace errt::cli

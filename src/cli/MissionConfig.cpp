@@ -30,6 +30,10 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
         {"velocity_noise", number("velocity_noise", o.vehicle.velocityNoise)},
         {"body_radius", number("body_radius", o.vehicle.bodyRadius)},
         {"integration_step", number("integration_step", o.vehicle.integrationStep)},
+        {"max_in_flight_turn",
+         [&](const YAML::Node &n) {
+             o.maxInFlightTurn = yamlNumber(s, "max_in_flight_turn", n) * 3.14159265358979323846 / 180.0;
+         }},
         {"max_failed_plans",
          [&](const YAML::Node &n) {
              o.maxFailedPlans = static_cast<unsigned int>(

@@ -107,6 +107,7 @@ nlohmann::json errt::cli::summaryJson(const MissionSummary &s)
     j["in_flight_replans"] = s.inFlightReplans;
     j["goal_fallbacks"] = s.goalFallbacks;
     j["failed_plans"] = s.failedPlans;
+    j["rejected_turns"] = s.rejectedTurns;
     j["planning_time_p50_s"] = s.planningTimeP50;
     j["planning_time_p95_s"] = s.planningTimeP95;
     j["planning_time_max_s"] = s.planningTimeMax;
@@ -156,14 +157,15 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     {
         const fs::path path = root / "plans.csv";
         auto out = openFile(path);
-        out << "time_s,in_flight,outcome,goals,reached,goal_fallback,iterations,selected_length_m,selected_gain,"
+        out << "time_s,in_flight,outcome,goals,reached,goal_fallback,rejected_turn,iterations,selected_length_m,"
+               "selected_gain,"
                "coverage,total_s,goals_s,tree_s,improve_s,gain_s,nmpc_s,select_s\n";
         for (const auto &p : log.plans)
             out << p.time << ',' << (p.inFlight ? 1 : 0) << ',' << toString(p.outcome) << ',' << p.goals << ','
-                << p.reached << ',' << (p.goalFallback ? 1 : 0) << ',' << p.iterations << ',' << p.selectedLength << ','
-                << p.selectedGain << ',' << p.coverage << ',' << p.times.total << ',' << p.times.goals << ','
-                << p.times.tree << ',' << p.times.improve << ',' << p.times.gain << ',' << p.times.nmpc << ','
-                << p.times.select << '\n';
+                << p.reached << ',' << (p.goalFallback ? 1 : 0) << ',' << (p.rejectedTurn ? 1 : 0) << ','
+                << p.iterations << ',' << p.selectedLength << ',' << p.selectedGain << ',' << p.coverage << ','
+                << p.times.total << ',' << p.times.goals << ',' << p.times.tree << ',' << p.times.improve << ','
+                << p.times.gain << ',' << p.times.nmpc << ',' << p.times.select << '\n';
         closeFile(out, path);
     }
     {
@@ -193,13 +195,13 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     }
 }
 
-std::string errt::cli::plotMission(const std::string &dir)
+std::string errt::cli::runPlotScript(const std::string &scriptName, const std::vector<std::string> &arguments)
 {
     namespace fs = std::filesystem;
     fs::path script;
     for (const char *candidate : {ERRT_SCRIPT_DIR, ERRT_INSTALLED_SCRIPT_DIR})
     {
-        const fs::path p = fs::path(candidate) / "plot_mission.py";
+        const fs::path p = fs::path(candidate) / scriptName;
         if (candidate[0] != '\0' && fs::exists(p))
         {
             script = p;
@@ -207,10 +209,20 @@ std::string errt::cli::plotMission(const std::string &dir)
         }
     }
     if (script.empty())
-        return "the plotting script plot_mission.py was not found";
+        return "the plotting script " + scriptName + " was not found";
     const char *python = std::getenv("ERRT_PYTHON");
     const std::string interpreter = python != nullptr && python[0] != '\0' ? python : "/usr/bin/python3";
-    const std::string command = "'" + interpreter + "' '" + script.string() + "' '" + dir + "' 2>&1";
+    // Every word single-quoted for the shell (a quote inside becomes '\'').
+    const auto quote = [](const std::string &word) {
+        std::string quoted = "'";
+        for (const char c : word)
+            quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return quoted + "'";
+    };
+    std::string command = quote(interpreter) + " " + quote(script.string());
+    for (const auto &argument : arguments)
+        command += " " + quote(argument);
+    command += " 2>&1";
     std::string output;
     FILE *pipe = popen(command.c_str(), "r");
     if (pipe == nullptr)
@@ -229,4 +241,9 @@ std::string errt::cli::plotMission(const std::string &dir)
                                : ": " + output.substr(lastLine == std::string::npos ? 0 : lastLine + 1));
     }
     return {};
+}
+
+std::string errt::cli::plotMission(const std::string &dir)
+{
+    return runPlotScript("plot_mission.py", {dir});
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace errt::cli
 {
@@ -27,4 +28,11 @@ namespace errt::cli
      * mission's files stay valid).
      */
     std::string plotMission(const std::string &dir);
+
+    /**
+     * @brief Run the plotting script @p scriptName (found next to the sources in the build tree, or in
+     * share/errt/scripts once installed) with Debian's python3 (or $ERRT_PYTHON) and @p arguments. Returns an
+     * empty string on success, else why it failed (the script's last output line).
+     */
+    std::string runPlotScript(const std::string &scriptName, const std::vector<std::string> &arguments);
 }  // namespace errt::cli

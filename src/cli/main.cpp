@@ -19,6 +19,7 @@ int main(int argc, char **argv)
     errt::cli::registerNmpcCommand(app);
     errt::cli::registerPlanCommand(app);
     errt::cli::registerExploreCommand(app);
+    errt::cli::registerBenchCommand(app);
 
     try
     {

@@ -36,6 +36,21 @@ namespace
         return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
     }
 
+    /** Angle [rad] between @p velocity and the path's initial direction (towards its first point 0.5 m away);
+     *  0 when the vehicle is almost at rest or the path is shorter than that. */
+    double initialTurn(const std::vector<Eigen::Vector3d> &path, const Eigen::Vector3d &velocity)
+    {
+        if (velocity.norm() < 0.3 || path.size() < 2)
+            return 0.0;
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            const Eigen::Vector3d d = path[i] - path.front();
+            if (d.norm() >= 0.5)
+                return std::acos(std::clamp(d.normalized().dot(velocity.normalized()), -1.0, 1.0));
+        }
+        return 0.0;
+    }
+
     double pathLength(const std::vector<Eigen::Vector3d> &path)
     {
         double length = 0.0;
@@ -144,8 +159,11 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
     const auto plan = [&](bool inFlight) {
         ExplorationProblem::Parameters p = params;
         p.seed = callSeed(options_.seed, log_.plans.size());
-        // Retries after failures: more iterations (up to 8x), new seed.
-        p.iter = params.iter * (1u << std::min(failures, 3u));
+        // Retries after failures: more iterations (up to 32x), new seed.
+        p.iter = params.iter * (1u << std::min(failures, 5u));
+        // Retries sample goals in the whole known map: a local box may hold goals the tree cannot reach.
+        if (failures > 0)
+            p.localBox = false;
         const Eigen::VectorXd state = vehicle.measuredState();
         const auto t0 = Clock::now();
         const ExplorationProblem::Result result = problem.solve(discovery_->knownMap(), world_.bounds(), state, p);
@@ -177,7 +195,13 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         summary.stageSelect += result.times.select;
 
         bool selected = false;
-        if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2)
+        // In flight, a path that starts by turning sharply away from the current velocity is not taken: the
+        // vehicle's momentum would carry it off the new path (towards walls the planner kept only
+        // robot_radius - body_radius away). The current path is kept; the next plan comes at its end.
+        const bool sharpTurn = inFlight && result.outcome == ExplorationProblem::Outcome::Selected &&
+                               initialTurn(result.path, vehicle.trueState().segment<3>(3)) > options_.maxInFlightTurn;
+        record.rejectedTurn = sharpTurn;
+        if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2 && !sharpTurn)
         {
             selected = true;
             record.selectedLength = pathLength(result.path);
@@ -208,6 +232,7 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         else
         {
             ++summary.failedPlans;
+            summary.rejectedTurns += sharpTurn ? 1 : 0;
             if (result.outcome == ExplorationProblem::Outcome::ExplorationComplete)
             {
                 summary.outcome = MissionSummary::Outcome::Complete;

@@ -48,6 +48,7 @@ namespace errt
             std::size_t goals{0};                  ///< candidate goals generated
             std::size_t reached{0};                ///< candidates whose goal the tree reached
             bool goalFallback{false};              ///< goal sampling fell back to the whole map
+            bool rejectedTurn{false};              ///< in flight: selected, but not taken (turns too sharply)
             unsigned int iterations{0};            ///< tree iterations used
             double selectedLength{0.0};            ///< length of the selected path [m] (0 unless selected)
             std::size_t selectedGain{0};           ///< nu of the selected path

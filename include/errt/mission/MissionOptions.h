@@ -31,6 +31,12 @@ namespace errt
         double timeLimit{1200.0};
         /** @brief Replan in flight when the path left to fly is shorter than this [m] (>= 0; 0 = at the end). */
         double replanDistance{1.5};
+        /**
+         * @brief An in-flight plan whose path starts by turning more than this from the vehicle's velocity is not
+         * taken [rad] (in [0, pi]; pi = take every plan). The current path is kept and the next plan comes at its
+         * end, with the vehicle slowing down.
+         */
+        double maxInFlightTurn{60.0 * 3.14159265358979323846 / 180.0};
         /** @brief Controller period [s] (> 0). */
         double controlPeriod{0.05};
         /** @brief Sensor scan period [s] (> 0). */
@@ -45,7 +51,7 @@ namespace errt
          */
         double planningCharge{-1.0};
         /** @brief Consecutive failed plans (no candidate, invalid start) before the mission stalls (>= 1). */
-        unsigned int maxFailedPlans{6};
+        unsigned int maxFailedPlans{8};
         /** @brief A path is abandoned (and replanned) after flying this many times its nominal duration (> 1). */
         double pathTimeoutFactor{3.0};
         /** @brief Reference-tracking controller. */

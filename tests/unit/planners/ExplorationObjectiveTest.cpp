@@ -259,8 +259,10 @@ TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
     const ob::PlannerStatus status = planner->ob::Planner::solve(0.5);
     EXPECT_LT(ompl::time::seconds(ompl::time::now() - t0), 30.0);  // generous
     if (planner->getGoalsReached() > 0)
+    {
         EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
                     planner->getOutcome() == errt::ERRT::Outcome::NoGoalReached);
+    }
 }
 
 TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)

@@ -23,8 +23,18 @@ namespace octomap
     class OcTree;
 }
 
+namespace ompl::geometric
+{
+    class SimpleSetup;
+}
+
 namespace errt
 {
+    class ExplorationObjective;
+    class MultiGoalRegion;
+    class PlanningMap;
+    class SensorVisibility;
+
     /**
      * @brief One exploration planning call (paper, Algorithm 3) from a known map, the robot's measured state and
      * the paper's Table I parameters.
@@ -114,6 +124,41 @@ namespace errt
         Result solve(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Eigen::VectorXd &state,
                      const Parameters &parameters,
                      const ompl::base::PlannerTerminationCondition &ptc = ompl::base::plannerNonTerminatingCondition());
+
+        /**
+         * @brief The OMPL objects of one call, built as solve() builds them but not solved (see buildSetup()): for
+         * ompl::tools::Benchmark and for comparing planners on exactly the same problem.
+         */
+        struct Setup
+        {
+            /** @brief True when the problem was built (a valid start and at least one goal); else see @c outcome. */
+            bool ready{false};
+            Outcome outcome{Outcome::NoCandidate};  ///< when not ready: InvalidStart, ExplorationComplete, NoCandidate
+            std::string message;                    ///< one line when not ready
+            Parameters parameters;                  ///< the parameters it was built with
+            Eigen::VectorXd state;                  ///< the measured state
+            /** @brief Space information (RealVectorStateSpace(3), OctoMapValidityChecker, VoxelMotionValidator),
+             * start, the MultiGoalRegion and the ExplorationObjective; no planner set. */
+            std::shared_ptr<ompl::geometric::SimpleSetup> simpleSetup;
+            std::shared_ptr<const PlanningMap> map;              ///< the snapshot at g_res
+            std::shared_ptr<const SensorVisibility> visibility;  ///< lidar model (r_s, theta_s, l_s) on the snapshot
+            std::shared_ptr<const InformationGain> gain;         ///< nu of paths
+            std::shared_ptr<MultiGoalRegion> goalRegion;         ///< the goals (null unless ready)
+            std::shared_ptr<ExplorationObjective> objective;     ///< K_d, K_nu, K_a (null unless ready)
+            std::shared_ptr<ExplorationEvaluator> evaluator;     ///< the candidate evaluation solve() uses
+            GoalGenerator::Result goals;                         ///< goal generation's result
+        };
+
+        /**
+         * @brief Build, without solving, what solve() builds for the same arguments: space, snapshot, checker, motion
+         * validator, sensor, goals (the same goals as solve()), objective and evaluator; it calls
+         * ompl::RNG::setSeed(seed), so planners constructed after it draw the same samples for the same inputs (not
+         * the very samples of solve()'s planner: the SimpleSetup's path simplifier also draws from OMPL's seed
+         * sequence). The evaluator and objective share this problem's NMPC solver: use one Setup at a time.
+         * @throws errt::Exception as solve() does.
+         */
+        Setup buildSetup(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
+                         const Eigen::VectorXd &state, const Parameters &parameters);
 
         /** @brief The UAV's measured state [p, v, roll, pitch]. */
         static Eigen::VectorXd uavState(const Eigen::Vector3d &position,

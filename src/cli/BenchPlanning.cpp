@@ -1,0 +1,535 @@
+// `errt bench planning`: an ompl::tools::Benchmark of the exploration planners on saved exploration snapshots.
+//
+// For each snapshot (benchmarks/data/snapshots.yaml: a partly known map of the paper cave and the robot's start),
+// ExplorationProblem::buildSetup() builds the problem of one exploration call (space, snapshot, checker, motion
+// validator, sensor, the n_goal goals as one MultiGoalRegion, the ExplorationObjective). Every planner runs on that
+// one SimpleSetup:
+//   ERRT        errt::ERRT, candidates evaluated as `errt plan` evaluates them (ExplorationEvaluator, NMPC);
+//   RRTstar     OMPL's RRTstar toward the same MultiGoalRegion, stopped after the same iterations (or the limit);
+//   NBVP        errt::NBVPlanner (receding-horizon next-best-view), on the same sensor model and snapshot;
+//   ERRTnoNMPC  errt::ERRT with K_a = 0 and no NMPC solve: candidates ranked by J_d + J_e only.
+// A post-run event evaluates each solution path the same way for all planners (interpolated at
+// interpolation_spacing, then ExplorationObjective::evaluatePath with the configured K_d, K_nu and K_a = 1 when
+// K_a is 0, so ERRTnoNMPC's choices are scored with actuation too) and records "length REAL",
+// "information gain REAL", "actuation REAL" and "total cost REAL" ("nan" without an exact solution).
+
+#include "BenchPlanning.h"
+
+#include "CliError.h"
+#include "PlannerConfig.h"
+#include "world/OcTreeFile.h"
+
+#include <errt/Exception.h>
+#include <errt/map/PlanningMap.h>
+#include <errt/objectives/ExplorationObjective.h>
+#include <errt/planners/ERRT.h>
+#include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/NBVPlanner.h>
+
+#include <CLI/CLI.hpp>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <octomap/OcTree.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace fs = std::filesystem;
+
+namespace
+{
+    const std::vector<std::string> kPlanners = {"errt", "rrtstar", "nbvp", "errt_nonmpc"};
+
+    struct BenchPlanningArgs
+    {
+        unsigned int runs{10};
+        double timeLimit{10.0};
+        std::vector<std::string> snapshots;
+        std::vector<std::string> planners{kPlanners};
+        std::string out{"bench-planning"};
+        std::string index;
+        std::string config;
+        std::size_t goals{40};
+        unsigned int iterations{1500};
+        std::uint64_t seed{1};
+        bool noDatabase{false};
+        bool quiet{false};
+        const CLI::Option *goalsOption{nullptr};
+        const CLI::Option *iterationsOption{nullptr};
+        const CLI::Option *seedOption{nullptr};
+    };
+
+    /** One entry of the snapshot index. */
+    struct Snapshot
+    {
+        std::string name;
+        std::string file;
+        double explored{0.0};
+        Eigen::Vector3d start{Eigen::Vector3d::Zero()};
+        errt::Bounds bounds;
+    };
+
+    /** OMPL's RRTstar, stopped after a fixed number of iterations per solve() (or by the termination condition). */
+    class IterationBoundedRRTstar : public og::RRTstar
+    {
+    public:
+        IterationBoundedRRTstar(const ob::SpaceInformationPtr &si, unsigned int iterations)
+            : og::RRTstar(si), iterationLimit_(iterations)
+        {
+            setName("RRTstar");
+            params().declareParam<unsigned int>(
+                "iterations", std::function<void(unsigned int)>([this](unsigned int n) { iterationLimit_ = n; }),
+                std::function<unsigned int()>([this] { return iterationLimit_; }));
+            params()["iterations"].setRangeSuggestion("1:1:100000000");
+        }
+
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+        {
+            const unsigned int first = numIterations();
+            const unsigned int limit = iterationLimit_;
+            return og::RRTstar::solve(ob::plannerOrTerminationCondition(
+                ptc,
+                ob::PlannerTerminationCondition([this, first, limit] { return numIterations() - first >= limit; })));
+        }
+
+    private:
+        unsigned int iterationLimit_;
+    };
+
+    /** The path's points at most @p spacing apart (as ExplorationProblem interpolates RRT*'s solution). */
+    og::PathGeometric interpolated(const og::PathGeometric &path, double spacing)
+    {
+        const ob::SpaceInformationPtr &si = path.getSpaceInformation();
+        og::PathGeometric out(si);
+        if (path.getStateCount() == 0)
+            return out;
+        out.append(path.getState(0));
+        ob::State *tmp = si->allocState();
+        for (std::size_t k = 1; k < path.getStateCount(); ++k)
+        {
+            const ob::State *a = path.getState(k - 1), *b = path.getState(k);
+            const double d = si->distance(a, b);
+            if (d == 0.0)
+                continue;
+            for (unsigned int j = 1; j * spacing < d; ++j)
+            {
+                si->getStateSpace()->interpolate(a, b, j * spacing / d, tmp);
+                out.append(tmp);
+            }
+            out.append(b);
+        }
+        si->freeState(tmp);
+        return out;
+    }
+
+    std::string real(double v)
+    {
+        if (!std::isfinite(v))
+            return "nan";
+        std::ostringstream out;
+        out << std::setprecision(10) << v;
+        return out.str();
+    }
+
+    std::string defaultIndex()
+    {
+        for (const std::string &dir : {std::string(ERRT_SNAPSHOT_DIR), std::string(ERRT_INSTALLED_SNAPSHOT_DIR)})
+            if (fs::exists(fs::path(dir) / "snapshots.yaml"))
+                return (fs::path(dir) / "snapshots.yaml").string();
+        throw errt::cli::CliError("--index: no snapshots.yaml in " + std::string(ERRT_SNAPSHOT_DIR) + " or " +
+                                  std::string(ERRT_INSTALLED_SNAPSHOT_DIR) + "; give one with --index");
+    }
+
+    Eigen::Vector3d vector3(const YAML::Node &node, const std::string &what)
+    {
+        errt::cli::require(node.IsSequence() && node.size() == 3, what + ": expected a list of 3 numbers");
+        return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
+    }
+
+    std::vector<Snapshot> readIndex(const std::string &file)
+    {
+        YAML::Node root;
+        try
+        {
+            root = YAML::LoadFile(file);
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw errt::cli::CliError("--index: cannot read '" + file + "': " + e.what());
+        }
+        const YAML::Node list = root["snapshots"];
+        errt::cli::require(list && list.IsSequence() && list.size() > 0,
+                           "--index: '" + file + "' has no 'snapshots' list");
+        std::vector<Snapshot> out;
+        const fs::path dir = fs::path(file).parent_path();
+        for (const YAML::Node &entry : list)
+        {
+            Snapshot s;
+            try
+            {
+                s.name = entry["name"].as<std::string>();
+                const std::string where = "--index: " + file + ": snapshot '" + s.name + "'";
+                const fs::path f = entry["file"].as<std::string>();
+                s.file = (f.is_absolute() ? f : dir / f).string();
+                s.explored = entry["explored"].as<double>();
+                s.start = vector3(entry["start"], where + " start");
+                const YAML::Node b = entry["bounds"];
+                errt::cli::require(b.IsSequence() && b.size() == 6, where + " bounds: expected 6 numbers");
+                s.bounds.min = Eigen::Vector3d(b[0].as<double>(), b[1].as<double>(), b[2].as<double>());
+                s.bounds.max = Eigen::Vector3d(b[3].as<double>(), b[4].as<double>(), b[5].as<double>());
+                errt::cli::require(s.bounds.isValid(), where + " bounds: max must exceed min on every axis");
+            }
+            catch (const YAML::Exception &e)
+            {
+                throw errt::cli::CliError("--index: " + file + ": line " + std::to_string(e.mark.line + 1) + ": " +
+                                          e.msg);
+            }
+            out.push_back(s);
+        }
+        return out;
+    }
+
+    /** The executable @p name on PATH, or empty. */
+    std::string findOnPath(const std::string &name)
+    {
+        const char *path = std::getenv("PATH");
+        if (path == nullptr)
+            return {};
+        std::stringstream dirs(path);
+        std::string dir;
+        while (std::getline(dirs, dir, ':'))
+        {
+            if (dir.empty())
+                continue;
+            const fs::path p = fs::path(dir) / name;
+            std::error_code ec;
+            if (fs::is_regular_file(p, ec) &&
+                (fs::status(p, ec).permissions() & fs::perms::owner_exec) != fs::perms::none)
+                return p.string();
+        }
+        return {};
+    }
+
+    std::string shellQuoted(const std::string &s)
+    {
+        std::string out = "'";
+        for (const char c : s)
+            out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return out + "'";
+    }
+
+    double medianOf(std::vector<double> v)
+    {
+        if (v.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+
+    double number(const std::map<std::string, std::string> &run, const std::string &key)
+    {
+        const auto it = run.find(key);
+        if (it == run.end() || it->second.empty() || it->second == "nan")
+            return std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            return std::stod(it->second);
+        }
+        catch (const std::exception &)
+        {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+
+    /** One line per planner: solved runs, median time, length, gain and total cost. */
+    void printSummary(const ompl::tools::Benchmark::CompleteExperiment &exp, std::ostream &out)
+    {
+        out << "  " << std::left << std::setw(22) << "planner" << std::right << std::setw(8) << "solved"
+            << std::setw(11) << "time_s" << std::setw(10) << "length" << std::setw(9) << "gain" << std::setw(11)
+            << "actuation" << std::setw(11) << "total"
+            << "   (medians over solved runs)\n";
+        for (const auto &planner : exp.planners)
+        {
+            std::vector<double> time, length, gain, actuation, total;
+            std::size_t solved = 0;
+            for (const auto &run : planner.runs)
+            {
+                time.push_back(number(run, "time REAL"));
+                const double t = number(run, "total cost REAL");
+                if (std::isnan(t))
+                    continue;
+                ++solved;
+                length.push_back(number(run, "length REAL"));
+                gain.push_back(number(run, "information gain REAL"));
+                actuation.push_back(number(run, "actuation REAL"));
+                total.push_back(t);
+            }
+            out << "  " << std::left << std::setw(22) << planner.name << std::right << std::setw(8)
+                << (std::to_string(solved) + "/" + std::to_string(planner.runs.size())) << std::fixed
+                << std::setprecision(3) << std::setw(11) << medianOf(time) << std::setprecision(2) << std::setw(10)
+                << medianOf(length) << std::setprecision(0) << std::setw(9) << medianOf(gain) << std::setprecision(2)
+                << std::setw(11) << medianOf(actuation) << std::setw(11) << medianOf(total) << "\n"
+                << std::defaultfloat;
+        }
+    }
+
+    void run(const BenchPlanningArgs &args)
+    {
+        errt::cli::require(args.runs >= 1, "--runs must be at least 1");
+        errt::cli::require(std::isfinite(args.timeLimit) && args.timeLimit > 0.0,
+                           "--time-limit must be a positive number of seconds");
+        for (const std::string &p : args.planners)
+            errt::cli::require(std::find(kPlanners.begin(), kPlanners.end(), p) != kPlanners.end(),
+                               "--planners: unknown planner '" + p + "'; known: errt, rrtstar, nbvp, errt_nonmpc");
+        errt::cli::require(!args.planners.empty(), "--planners: the list is empty");
+
+        errt::ExplorationProblem::Parameters parameters;
+        if (!args.config.empty())
+        {
+            try
+            {
+                errt::cli::loadPlannerConfig(args.config, parameters);
+            }
+            catch (const errt::cli::CliError &e)
+            {
+                throw errt::cli::CliError(std::string("--config: ") + e.what());
+            }
+        }
+        if (args.config.empty() || args.goalsOption->count() > 0)
+            parameters.nGoal = args.goals;
+        if (args.config.empty() || args.iterationsOption->count() > 0)
+            parameters.iter = args.iterations;
+        if (args.config.empty() || args.seedOption->count() > 0)
+            parameters.seed = args.seed;
+        parameters.planner = errt::ExplorationPlanner::ERRT;
+        const std::string invalid = parameters.validate();
+        errt::cli::require(invalid.empty(), invalid);
+
+        const std::string indexFile = args.index.empty() ? defaultIndex() : args.index;
+        const std::vector<Snapshot> all = readIndex(indexFile);
+        std::vector<Snapshot> chosen;
+        if (args.snapshots.empty())
+            chosen = all;
+        for (const std::string &name : args.snapshots)
+        {
+            const auto it = std::find_if(all.begin(), all.end(), [&](const Snapshot &s) { return s.name == name; });
+            if (it == all.end())
+            {
+                std::string known;
+                for (const Snapshot &s : all)
+                    known += (known.empty() ? "" : ", ") + s.name;
+                throw errt::cli::CliError("--snapshots: unknown snapshot '" + name + "'; " + indexFile +
+                                          " lists: " + known);
+            }
+            chosen.push_back(*it);
+        }
+
+        std::error_code ec;
+        fs::create_directories(args.out, ec);
+        errt::cli::require(!ec && fs::is_directory(args.out), "--out: cannot create directory '" + args.out + "'");
+
+        std::vector<std::string> logs;
+        errt::ExplorationProblem problem;
+        for (const Snapshot &snapshot : chosen)
+        {
+            std::shared_ptr<const octomap::OcTree> tree;
+            try
+            {
+                tree = errt::detail::readOcTreeFile(snapshot.file).tree;
+            }
+            catch (const errt::Exception &e)
+            {
+                throw errt::cli::CliError("snapshot '" + snapshot.name + "': " + e.what());
+            }
+            errt::cli::require(snapshot.bounds.contains(snapshot.start),
+                               "snapshot '" + snapshot.name + "': the start is outside its bounds");
+            const Eigen::VectorXd state = errt::ExplorationProblem::uavState(snapshot.start);
+            errt::ExplorationProblem::Setup setup = problem.buildSetup(tree, snapshot.bounds, state, parameters);
+            if (!setup.ready)
+                throw errt::cli::CliError("snapshot '" + snapshot.name + "': " + setup.message);
+            og::SimpleSetup &ss = *setup.simpleSetup;
+            const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
+
+            // The post-run evaluation: the configured weights, with actuation counted (K_a = 1) when K_a is 0.
+            const auto scoring = std::make_shared<errt::ExplorationObjective>(
+                si, setup.gain, setup.objective->actuationObjective().getSolver(), state, parameters.kD, parameters.kNu,
+                parameters.kA > 0.0 ? parameters.kA : 1.0);
+
+            ompl::tools::Benchmark benchmark(ss, "errt planning " + snapshot.name);
+            benchmark.addExperimentParameter("snapshot", "VARCHAR(64)", snapshot.name);
+            benchmark.addExperimentParameter("explored", "REAL", real(snapshot.explored));
+            benchmark.addExperimentParameter("goals", "INTEGER", std::to_string(setup.goals.goals.size()));
+            benchmark.addExperimentParameter("iterations", "INTEGER", std::to_string(parameters.iter));
+            for (const std::string &name : args.planners)
+            {
+                if (name == "errt" || name == "errt_nonmpc")
+                {
+                    auto planner = std::make_shared<errt::ERRT>(si);
+                    errt::ExplorationProblem::Parameters p = parameters;
+                    if (name == "errt")
+                    {
+                        planner->setExplorationParameters(p);
+                        const auto evaluator = setup.evaluator;
+                        planner->setCandidateEvaluator([evaluator](std::vector<errt::Candidate> &candidates) {
+                            evaluator->evaluate(candidates);
+                            const auto &evaluations = evaluator->getEvaluations();
+                            for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
+                                if (candidates[i].reached && candidates[i].path)
+                                    candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
+                        });
+                    }
+                    else
+                    {
+                        // No NMPC: K_a = 0 and the candidates ranked by their lower bound J_d + J_e alone.
+                        p.kA = 0.0;
+                        planner->setExplorationParameters(p);
+                        planner->setName("ERRTnoNMPC");
+                        const auto objective = setup.objective;
+                        planner->setCandidateEvaluator([objective](std::vector<errt::Candidate> &candidates) {
+                            for (errt::Candidate &c : candidates)
+                            {
+                                if (!c.reached || !c.path || c.path->getStateCount() == 0)
+                                    continue;
+                                const auto terms = objective->boundTerms(*c.path);
+                                c.informationGain = static_cast<double>(terms.gain);
+                                c.cost =
+                                    terms.gain == 0 ? std::numeric_limits<double>::quiet_NaN() : terms.lowerBound();
+                            }
+                        });
+                    }
+                    benchmark.addPlanner(planner);
+                }
+                else if (name == "rrtstar")
+                {
+                    auto planner = std::make_shared<IterationBoundedRRTstar>(si, parameters.iter);
+                    planner->setRange(parameters.range);
+                    benchmark.addPlanner(planner);
+                }
+                else
+                    benchmark.addPlanner(std::make_shared<errt::NBVPlanner>(si, setup.visibility));
+            }
+            const auto region = setup.goalRegion;
+            benchmark.setPreRunEvent([region](const ob::PlannerPtr &) { region->resetSampling(); });
+            const double spacing = parameters.interpolationSpacing;
+            benchmark.setPostRunEvent(
+                [scoring, spacing](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run) {
+                    double length = std::numeric_limits<double>::quiet_NaN(), gain = length, actuation = length,
+                           total = length;
+                    const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+                    if (pdef->hasExactSolution())
+                    {
+                        const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+                        if (path && path->getStateCount() > 0)
+                        {
+                            const og::PathGeometric points = interpolated(*path, spacing);
+                            const errt::ExplorationObjective::Terms terms = scoring->evaluatePath(points);
+                            length = terms.length;
+                            gain = static_cast<double>(terms.gain);
+                            actuation = terms.actuation;
+                            total = terms.total;
+                        }
+                    }
+                    run["length REAL"] = real(length);
+                    run["information gain REAL"] = real(gain);
+                    run["actuation REAL"] = real(actuation);
+                    run["total cost REAL"] = real(total);
+                });
+
+            ompl::tools::Benchmark::Request request;
+            request.maxTime = args.timeLimit;
+            request.maxMem = 8192.0;
+            request.runCount = args.runs;
+            request.displayProgress = !args.quiet;
+            request.saveConsoleOutput = false;
+            request.simplify = false;
+            if (!args.quiet)
+                std::cout << "snapshot " << snapshot.name << " (" << 100.0 * snapshot.explored << " % explored, "
+                          << setup.goals.goals.size() << " goals, start " << snapshot.start.transpose() << ")"
+                          << std::endl;
+            benchmark.benchmark(request);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+            const std::string log = (fs::path(args.out) / ("planning_" + snapshot.name + ".log")).string();
+            errt::cli::require(benchmark.saveResultsToFile(log.c_str()), "--out: cannot write '" + log + "'");
+            logs.push_back(log);
+            std::cout << "log " << log << "\n";
+            printSummary(benchmark.getRecordedExperimentData(), std::cout);
+        }
+
+        if (args.noDatabase)
+            return;
+        const std::string tool = findOnPath("ompl_benchmark_statistics");
+        if (tool.empty())
+        {
+            std::cout << "ompl_benchmark_statistics not found (Debian package ompl-demos): no database; the logs are "
+                         "in "
+                      << args.out << "\n";
+            return;
+        }
+        const std::string db = (fs::path(args.out) / "planning.db").string();
+        const std::string toolLog = (fs::path(args.out) / "statistics.log").string();
+        fs::remove(db, ec);
+        std::string command = shellQuoted(tool) + " -d " + shellQuoted(db);
+        for (const std::string &log : logs)
+            command += " " + shellQuoted(log);
+        command += " > " + shellQuoted(toolLog) + " 2>&1";
+        const int rc = std::system(command.c_str());
+        errt::cli::require(rc == 0 && fs::exists(db),
+                           "ompl_benchmark_statistics failed (exit " + std::to_string(rc) + "); see " + toolLog);
+        std::cout << "database " << db << "\n";
+    }
+}  // namespace
+
+void errt::cli::registerBenchPlanningCommand(CLI::App &bench)
+{
+    auto args = std::make_shared<BenchPlanningArgs>();
+    CLI::App *cmd = bench.add_subcommand(
+        "planning", "OMPL Benchmark of ERRT, RRT*, the NBV-style planner and ERRT without NMPC on saved snapshots");
+    cmd->add_option("--runs", args->runs, "Runs per planner and snapshot")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--time-limit", args->timeLimit, "Time limit of one run [s] (ERRT and RRT* stop at iter first)")
+        ->capture_default_str();
+    cmd->add_option("--snapshots", args->snapshots, "Snapshots by name, comma-separated (default: all in the index)")
+        ->delimiter(',');
+    cmd->add_option("--planners", args->planners, "Planners, comma-separated: errt, rrtstar, nbvp, errt_nonmpc")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--out", args->out, "Output directory (the .log files and planning.db)")->capture_default_str();
+    cmd->add_option("--index", args->index, "Snapshot index (default: the shipped benchmarks/data/snapshots.yaml)");
+    cmd->add_option("--config", args->config,
+                    "Planner parameters: a YAML file (Table I keys) or a preset: greedy, conservative; the options "
+                    "below override it");
+    args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
+                            ->capture_default_str()
+                            ->check(CLI::PositiveNumber);
+    args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations of ERRT and RRT*")
+                                 ->capture_default_str()
+                                 ->check(CLI::PositiveNumber);
+    args->seedOption = cmd->add_option("--seed", args->seed, "Seed of the goals and of the planners' RNGs (>= 1)")
+                           ->capture_default_str()
+                           ->check(CLI::PositiveNumber);
+    cmd->add_flag("--no-database", args->noDatabase, "Do not run ompl_benchmark_statistics");
+    cmd->add_flag("--quiet", args->quiet, "No progress bar");
+    cmd->callback([args] { run(*args); });
+}
