@@ -271,9 +271,11 @@ errt::World errt::World::pooled(double resolution) const
                 const Eigen::Vector3d boxLo = lo + v.cast<double>() * resolution;
                 const Eigen::Vector3d boxHi = boxLo + Eigen::Vector3d::Constant(resolution);
                 // Fine voxels overlapping the open box (boxLo, boxHi).
-                const Eigen::Vector3i a = ((boxLo - fine.origin()).array() / r0 + eps / r0).floor().cast<int>().matrix();
-                const Eigen::Vector3i b = ((boxHi - fine.origin()).array() / r0 - eps / r0).ceil().cast<int>().matrix() -
-                                          Eigen::Vector3i::Ones();
+                const Eigen::Vector3i a =
+                    ((boxLo - fine.origin()).array() / r0 + eps / r0).floor().cast<int>().matrix();
+                const Eigen::Vector3i b =
+                    ((boxHi - fine.origin()).array() / r0 - eps / r0).ceil().cast<int>().matrix() -
+                    Eigen::Vector3i::Ones();
                 bool occupied = false;
                 for (int k = a.z(); k <= b.z() && !occupied; ++k)
                     for (int j = a.y(); j <= b.y() && !occupied; ++j)

@@ -23,8 +23,9 @@ namespace errt
      * - Vehicle: VehicleSimulator (UAV model, RK4, localisation noise) driven by PathFollower at controlPeriod.
      * - Replanning: at the end of each path, and in flight as soon as the path left is shorter than
      *   replanDistance (a failed in-flight plan keeps the current path). A plan that selects nothing is retried
-     *   with a new seed and twice the iterations (up to 32x) and goals from the whole map; after maxFailedPlans failures in a row the mission
-     *   is Stalled. Goal sampling looks near the vehicle first and falls back to the whole known map.
+     *   with a new seed and twice the iterations (up to 32x) and goals from the whole map; after maxFailedPlans
+     * failures in a row the mission is Stalled. Goal sampling looks near the vehicle first and falls back to the whole
+     * known map.
      * - Planning takes no simulated time: the vehicle is frozen while the planner runs, and the call's time is
      *   charged to the mission clock (see MissionOptions::planningCharge).
      * - Ends Complete when the planner reports that no candidate goal exists anywhere, TimeLimit, Collision at the
