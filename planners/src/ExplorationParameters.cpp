@@ -72,3 +72,31 @@ std::string errt::ExplorationParameters::validate() const
         }
     return {};
 }
+
+const char *errt::toString(ExplorationPlanner planner)
+{
+    switch (planner)
+    {
+        case ExplorationPlanner::ERRT:
+            return "errt";
+        case ExplorationPlanner::RRTstar:
+            return "rrtstar";
+        case ExplorationPlanner::NBVP:
+            return "nbvp";
+        case ExplorationPlanner::Frontier:
+            return "frontier";
+    }
+    return "unknown";
+}
+
+bool errt::plannerFromString(const std::string &name, ExplorationPlanner &planner)
+{
+    for (const ExplorationPlanner p : {ExplorationPlanner::ERRT, ExplorationPlanner::RRTstar, ExplorationPlanner::NBVP,
+                                       ExplorationPlanner::Frontier})
+        if (name == toString(p))
+        {
+            planner = p;
+            return true;
+        }
+    return false;
+}

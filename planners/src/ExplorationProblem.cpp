@@ -8,6 +8,8 @@
 #include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/FrontierSelector.h>
+#include <errt/planners/NBVPlanner.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
@@ -24,6 +26,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -62,6 +65,16 @@ namespace
         }
         si->freeState(tmp);
         return out;
+    }
+
+    /** Points from @p a to @p b at most @p spacing apart (both ends included). */
+    std::vector<Eigen::Vector3d> interpolatedSegment(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double spacing)
+    {
+        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+        std::vector<Eigen::Vector3d> points;
+        for (int i = 0; i <= pieces; ++i)
+            points.push_back(a + (b - a) * (static_cast<double>(i) / pieces));
+        return points;
     }
 }  // namespace
 
@@ -176,6 +189,66 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         result.outcome = Outcome::NoCandidate;
         result.status = ob::PlannerStatus::INVALID_GOAL;
         result.message = "no goal: every viewpoint is closer to the robot than min_goal_distance";
+        result.times.total = secondsSince(start);
+        return result;
+    }
+
+    if (parameters.planner == Planner::NBVP || parameters.planner == Planner::Frontier)
+    {
+        // The baselines share the snapshot, checker, sensor and goal generation (hence the same completion test);
+        // they choose their path their own way and skip the candidate evaluation.
+        stage = ompl::time::now();
+        if (parameters.planner == Planner::NBVP)
+        {
+            auto planner = std::make_shared<NBVPlanner>(si, visibility);
+            planner->setSeed(parameters.seed);
+            planner->setSeedBranch(nbvRemainder_);
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            pdef->addStartState(startState);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            result.status = planner->solve(ptc);
+            if (planner->getOutcome() == NBVPlanner::Outcome::Selected)
+            {
+                const std::vector<Eigen::Vector3d> branch = planner->getBestBranch();
+                nbvRemainder_ = planner->getRemainingBranch();
+                // Receding horizon: only the first edge is flown.
+                result.path = interpolatedSegment(branch[0], branch[1], parameters.interpolationSpacing);
+                result.message =
+                    "next-best-view branch of " + std::to_string(branch.size() - 1) + " edges; flying its first edge";
+            }
+            else
+            {
+                nbvRemainder_.clear();
+                result.message =
+                    std::string("the next-best-view tree found no gain (") + toString(planner->getOutcome()) + ")";
+            }
+        }
+        else
+        {
+            FrontierSelector::Options options;
+            options.iterations = parameters.iter;
+            options.range = parameters.range;
+            options.goalRadius = parameters.goalRadius;
+            options.interpolationSpacing = parameters.interpolationSpacing;
+            const FrontierSelector selector(visibility, options);
+            const FrontierSelector::Result r = selector.plan(si, robot, goals.goals, ptc);
+            result.status = r.plannerStatus;
+            result.message = r.message;
+            if (r.status == FrontierSelector::Status::Reached)
+                result.path = r.path;
+        }
+        result.times.tree = secondsSince(stage);
+        if (result.path.size() >= 2)
+        {
+            result.outcome = Outcome::Selected;
+            result.status = ob::PlannerStatus::EXACT_SOLUTION;
+        }
+        else
+        {
+            result.path.clear();
+            result.outcome = Outcome::NoCandidate;
+        }
         result.times.total = secondsSince(start);
         return result;
     }

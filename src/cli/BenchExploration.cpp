@@ -53,18 +53,19 @@ namespace
     /** The planners a mission can fly. A new one is one entry here (and its setting in applyPlanner). */
     const std::vector<std::string> &missionPlanners()
     {
-        static const std::vector<std::string> planners{"errt"};
+        static const std::vector<std::string> planners{"errt", "nbvp", "frontier"};
         return planners;
     }
 
-    /** Select @p planner in @p options (ERRT is the mission's only planner so far: nothing to set). */
-    void applyPlanner(const std::string &planner, errt::MissionOptions & /*options*/)
+    /** Select @p planner in @p options. */
+    void applyPlanner(const std::string &planner, errt::MissionOptions &options)
     {
         const auto &known = missionPlanners();
         std::string list;
         for (const auto &p : known)
             list += (list.empty() ? "" : ", ") + p;
-        require(std::find(known.begin(), known.end(), planner) != known.end(),
+        require(std::find(known.begin(), known.end(), planner) != known.end() &&
+                    errt::plannerFromString(planner, options.planner.planner),
                 "--planners: unknown planner '" + planner + "'; the missions support: " + list);
     }
 

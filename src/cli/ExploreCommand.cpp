@@ -54,7 +54,6 @@ namespace
 
     void explore(const ExploreArgs &args)
     {
-        errt::cli::require(args.planner == "errt", "--planner: only 'errt' is available");
         std::optional<Eigen::Vector3d> start;
         if (!args.start.empty())
             start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);
@@ -63,6 +62,9 @@ namespace
         errt::MissionOptions options;
         errt::cli::loadMissionTuning(args.tuning, options);
         options.start = start;
+        errt::cli::require(errt::plannerFromString(args.planner, options.planner.planner) &&
+                               options.planner.planner != errt::ExplorationPlanner::RRTstar,
+                           "--planner: expected errt, nbvp or frontier, got '" + args.planner + "'");
         options.seed = args.seed;
         options.timeLimit = args.timeLimit;
         options.planningCharge = args.planningCharge;
@@ -151,7 +153,9 @@ void errt::cli::registerExploreCommand(CLI::App &app)
     cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
     cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s]")->capture_default_str();
-    cmd->add_option("--planner", args->planner, "Planner: errt")->capture_default_str();
+    cmd->add_option("--planner", args->planner,
+                    "Planner: errt, nbvp (next-best-view baseline) or frontier (frontier + RRT*)")
+        ->capture_default_str();
     cmd->add_option("--out", args->out, "Output folder (default: results/explore-<world>-<tuning>-seed<S>)");
     cmd->add_option("--planning-charge", args->planningCharge,
                     "Planning seconds charged to the mission clock per call (negative = measured)")

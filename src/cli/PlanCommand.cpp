@@ -111,8 +111,7 @@ namespace
         if (args.config.empty() || args.seedOption->count() > 0)
             p.seed = args.seed;
         if (args.config.empty() || args.plannerOption->count() > 0)
-            p.planner = args.planner == "rrtstar" ? errt::ExplorationProblem::Planner::RRTstar
-                                                  : errt::ExplorationProblem::Planner::ERRT;
+            errt::plannerFromString(args.planner, p.planner);  // checked by the option
         const std::string invalid = p.validate();
         errt::cli::require(invalid.empty(), invalid);
 
@@ -136,7 +135,7 @@ namespace
         nlohmann::json j;
         j["status"] = errt::toString(r.outcome);
         j["message"] = r.message;
-        j["planner"] = p.planner == errt::ExplorationProblem::Planner::RRTstar ? "rrtstar" : "errt";
+        j["planner"] = errt::toString(p.planner);
         j["config"] = args.config.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.config);
         j["parameters"] = {
             {"n_goal", p.nGoal},  {"r_s", p.rS},          {"theta_s_deg", p.thetaS * 180.0 / 3.14159265358979323846},
@@ -200,9 +199,11 @@ void errt::cli::registerPlanCommand(CLI::App &app)
     args->seedOption =
         cmd->add_option("--seed", args->seed, "Random seed (>= 1)")->capture_default_str()->check(CLI::PositiveNumber);
     args->plannerOption =
-        cmd->add_option("--planner", args->planner, "errt, or rrtstar (OMPL's RRT* toward the same goals)")
+        cmd->add_option("--planner", args->planner,
+                        "errt, rrtstar (OMPL's RRT* toward the same goals), nbvp (next-best view: its first edge) or "
+                        "frontier (best frontier goal, planned with RRT*)")
             ->capture_default_str()
-            ->check(CLI::IsMember({"errt", "rrtstar"}));
+            ->check(CLI::IsMember({"errt", "rrtstar", "nbvp", "frontier"}));
     cmd->add_flag("--json", args->json, "Print machine-readable JSON");
     cmd->callback([args] { run(*args); });
 }

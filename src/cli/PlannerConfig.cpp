@@ -71,10 +71,9 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
         {"planner",
          [&](const YAML::Node &n) {
              const std::string v = n.IsScalar() ? n.Scalar() : "";
-             if (v != "errt" && v != "rrtstar")
-                 throw CliError(yamlWhere(s, "planner", n) + ": expected errt or rrtstar" +
+             if (!plannerFromString(v, p.planner))
+                 throw CliError(yamlWhere(s, "planner", n) + ": expected errt, rrtstar, nbvp or frontier" +
                                 (n.IsScalar() ? ", got '" + v + "'" : ""));
-             p.planner = v == "errt" ? ExplorationProblem::Planner::ERRT : ExplorationProblem::Planner::RRTstar;
          }},
     };
 

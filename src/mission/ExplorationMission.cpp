@@ -205,7 +205,8 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         {
             selected = true;
             record.selectedLength = pathLength(result.path);
-            record.selectedGain = result.evaluations[static_cast<std::size_t>(result.selected)].gain;
+            if (result.selected >= 0 && static_cast<std::size_t>(result.selected) < result.evaluations.size())
+                record.selectedGain = result.evaluations[static_cast<std::size_t>(result.selected)].gain;
             MissionLog::CandidateSet set;
             set.time = record.time;
             for (std::size_t i = 0; i < result.candidates.size(); ++i)
@@ -220,6 +221,11 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
                 if (static_cast<int>(i) == result.selected)
                     set.selected = static_cast<int>(set.paths.size());
                 set.paths.push_back(std::move(points));
+            }
+            if (set.paths.empty())  // the baselines have one path and no candidates
+            {
+                set.paths.push_back(result.path);
+                set.selected = 0;
             }
             log_.lastCandidates = std::move(set);
             follower.setPath(result.path);

@@ -181,3 +181,27 @@ TEST(ExplorationMission, BadInputIsAClearError)
     o.vehicle.bodyRadius = 0.45;  // larger than the planner's robot
     EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
 }
+
+/** The baselines fly the same missions: each explores the two rooms completely. */
+class BaselineMission : public ::testing::TestWithParam<errt::ExplorationPlanner>
+{
+};
+
+TEST_P(BaselineMission, ExploresTwoRoomsCompletely)
+{
+    errt::MissionOptions o = fastOptions();
+    o.planner.planner = GetParam();
+    errt::ExplorationMission mission(twoRooms(), o);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Complete) << s.message;
+    EXPECT_EQ(s.collisions, 0u);
+    EXPECT_DOUBLE_EQ(s.coverageFinal, 1.0);
+    bool visitedB = false;
+    for (const auto &t : mission.log().trajectory)
+        visitedB = visitedB || t.position.x() > 7.0;
+    EXPECT_TRUE(visitedB);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, BaselineMission,
+                         ::testing::Values(errt::ExplorationPlanner::NBVP, errt::ExplorationPlanner::Frontier),
+                         [](const auto &info) { return std::string(errt::toString(info.param)); });

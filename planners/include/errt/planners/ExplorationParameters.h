@@ -11,8 +11,10 @@ namespace errt
     /** @brief The tree planner of an exploration call. */
     enum class ExplorationPlanner
     {
-        ERRT,    ///< errt::ERRT: one tree, a candidate per goal
-        RRTstar  ///< OMPL's RRTstar toward the same MultiGoalRegion: one candidate (baseline)
+        ERRT,     ///< errt::ERRT: one tree, a candidate per goal
+        RRTstar,  ///< OMPL's RRTstar toward the same MultiGoalRegion: one candidate (baseline)
+        NBVP,     ///< errt::NBVPlanner (receding-horizon next-best view): the first edge of its best branch
+        Frontier  ///< errt::FrontierSelector: the best goal by gain over distance, planned with OMPL's RRTstar
     };
 
     /**
@@ -54,4 +56,8 @@ namespace errt
          */
         std::string validate() const;
     };
+    /** @brief "errt", "rrtstar", "nbvp" or "frontier". */
+    const char *toString(ExplorationPlanner planner);
+    /** @brief The planner named @p name (as toString() spells it); false when there is none of that name. */
+    bool plannerFromString(const std::string &name, ExplorationPlanner &planner);
 }  // namespace errt

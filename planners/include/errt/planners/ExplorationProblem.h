@@ -167,6 +167,7 @@ namespace errt
 
     private:
         NmpcSolverPtr solver_;
+        std::vector<Eigen::Vector3d> nbvRemainder_;  // Planner::NBVP: the rest of the last best branch
     };
 
     /** @brief "selected", "exploration_complete", "no_candidate" or "invalid_start". */
