@@ -4,6 +4,7 @@
 #   ./dev.sh run [ARGS] install what is missing, build, run the main job: `errt explore` on the built-in cave
 #                       (extra ARGS go to `errt explore`, e.g. --seed 2)
 #   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
+#   ./dev.sh results    regenerate the figures and tables of docs/results.md (about 10 minutes)
 #   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
 #   ./dev.sh deps       only install the Debian packages the project needs
 #
@@ -71,6 +72,23 @@ case "$cmd" in
     # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out.
     out=${OUT_DIR:-results/cave}
     "$BUILD_DIR/src/cli/errt" explore --world cave --tuning greedy --seed 1 --out "$out" "$@"
+    ;;
+  results)
+    # docs/results.md: the cave experiment (10 greedy + 10 conservative missions), the baselines side by side, and
+    # the planning benchmark (ompl::tools::Benchmark); figures are copied into docs/images/.
+    install_deps
+    mkdir -p "$BUILD_DIR"
+    configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF -DERRT_BUILD_EXAMPLES=OFF
+    errt="$BUILD_DIR/src/cli/errt"
+    "$errt" bench exploration --runs 10 --tunings greedy,conservative --worlds cave --keep-runs --out results/bench-cave
+    "$errt" bench exploration --runs 10 --planners errt,nbvp,frontier --tunings greedy --worlds cave \
+      --out results/bench-baselines
+    "$errt" bench planning --runs 10 --out results/bench-planning
+    cp results/bench-cave/boxplots_cave.png docs/images/bench-cave-boxplots.png
+    cp results/bench-cave/coverage_cave.png docs/images/bench-cave-coverage.png
+    cp results/bench-baselines/boxplots_cave.png docs/images/bench-baselines-boxplots.png
+    cp results/bench-baselines/coverage_cave.png docs/images/bench-baselines-coverage.png
+    log "tables: results/bench-cave/summary.md, results/bench-baselines/summary.md, results/bench-planning/"
     ;;
   test)
     install_deps

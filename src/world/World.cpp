@@ -284,7 +284,10 @@ errt::World errt::World::pooled(double resolution) const
                 if (occupied)
                     coarse.setState(v, VoxelState::Occupied);
             }
+    // The start moves to the centre of its new voxel, where a robot that fits a voxel fits.
     std::optional<Eigen::Vector3d> start = start_;
+    if (start)
+        start = coarse.centerOf(coarse.indexOf(*start));
     if (start && coarse.state(coarse.indexOf(*start)) != VoxelState::Free)
         throw Exception("World::pooled: at resolution " + std::to_string(resolution) + " the start " +
                         formatPoint(*start) + " lies in an occupied voxel");

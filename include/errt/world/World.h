@@ -78,8 +78,8 @@ namespace errt
         /**
          * @brief The same world on a grid of edge @p resolution: a new voxel is occupied when any voxel of this
          * world overlapping it is occupied or lies outside the bounds (conservative), free otherwise. The new grid
-         * is aligned with multiples of @p resolution and covers the old bounds. The start is kept when it is still
-         * free; the description gains the new resolution.
+         * is aligned with multiples of @p resolution and covers the old bounds. The start moves to the centre of its
+         * new voxel, which must be free; the description gains the new resolution.
          * @throws errt::Exception for a resolution that is not finite and > 0, a grid of more than 2^31 voxels, or
          * a start that pooling made solid.
          */

@@ -257,6 +257,7 @@ TEST(WorldPooled, CoarseVoxelIsOccupiedWhenAnyFineVoxelIs)
     EXPECT_FALSE(coarse.isFree(Eigen::Vector3d(1.5, 1.5, 1.5)));
     EXPECT_TRUE(coarse.isFree(Eigen::Vector3d(0.5, 1.5, 1.5)));
     ASSERT_TRUE(coarse.start().has_value());
+    EXPECT_EQ(*coarse.start(), Eigen::Vector3d(0.5, 0.5, 0.5));  // the centre of the start's new voxel
     EXPECT_NE(coarse.description().find("pooled to 1 m"), std::string::npos);
     // Finer: every voxel split in eight.
     const errt::World finer = fine.pooled(0.25);
