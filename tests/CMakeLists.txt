@@ -72,6 +72,7 @@ errt_add_test(test_planners
 errt_add_test(test_exploration_planner
   unit/planners/ExplorationPlannerTest.cpp
   unit/planners/ExplorationObjectiveTest.cpp
+  unit/planners/EvaluatorTerminationTest.cpp
 )
 target_compile_definitions(test_exploration_planner PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # baselines: the NBV-style planner and the frontier + RRT* policy

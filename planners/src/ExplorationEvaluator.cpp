@@ -78,11 +78,18 @@ std::function<void(std::vector<errt::Candidate> &)> errt::ExplorationEvaluator::
 
 void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates)
 {
+    evaluate(candidates, ompl::base::plannerNonTerminatingCondition());
+}
+
+void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
+                                          const ompl::base::PlannerTerminationCondition &ptc)
+{
     const double nan = std::numeric_limits<double>::quiet_NaN();
     evaluations_.assign(candidates.size(), Evaluation{});
     selected_ = -1;
     times_ = StageTimes{};
     solves_ = 0;
+    interrupted_ = false;
 
     // Stage 1: the path points and the gains of every reached candidate (one batch: shared per-point cache).
     ompl::time::point stage = ompl::time::now();
@@ -118,6 +125,7 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates)
         e.length = candidates[i].length;
         e.distanceCost = options_.distanceWeight * e.length;
         e.gain = gains[k];
+        candidates[i].informationGain = static_cast<double>(e.gain);
         e.explorationCost = -options_.gainWeight * static_cast<double>(e.gain);
         e.lowerBound = e.distanceCost + e.explorationCost;
         if (e.gain == 0)
@@ -164,6 +172,24 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates)
         }
         if (round.empty())
             break;
+        if (solves_ > 0 && ptc())
+        {
+            // Out of time: this round and every later candidate are left unsolved.
+            interrupted_ = true;
+            for (std::size_t k = 0; k < order.size(); ++k)
+            {
+                const std::size_t i = reached[order[k]];
+                const bool unsolved = std::find(round.begin(), round.end(), order[k]) != round.end() || k >= next;
+                const bool prunable = options_.pruning && evaluations_[i].lowerBound > best;
+                if (evaluations_[i].state == State::Pruned && unsolved && !prunable)
+                {
+                    evaluations_[i].state = State::Interrupted;
+                    candidates[i].cost = nan;
+                    candidates[i].interrupted = true;
+                }
+            }
+            break;
+        }
         const std::vector<NmpcSummary> summaries = solver_->solveAll(paths, state_);
         solves_ += summaries.size();
         for (std::size_t r = 0; r < round.size(); ++r)
@@ -210,6 +236,8 @@ const char *errt::toString(ExplorationEvaluator::State state)
             return "solved";
         case ExplorationEvaluator::State::Failed:
             return "failed";
+        case ExplorationEvaluator::State::Interrupted:
+            return "interrupted";
     }
     return "unknown";
 }

@@ -4,6 +4,8 @@
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/planners/Candidate.h>
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -69,7 +71,8 @@ namespace errt
             NoGain,      ///< nu == 0: excluded (cost NaN)
             Pruned,      ///< NMPC not solved: the lower bound already exceeds the best total (cost +infinity)
             Solved,      ///< NMPC solved: total is defined
-            Failed       ///< NMPC returned a non-finite or negative J_a: excluded (cost NaN)
+            Failed,      ///< NMPC returned a non-finite or negative J_a: excluded (cost NaN)
+            Interrupted  ///< NMPC not solved: the termination condition fired first (cost NaN, Candidate::interrupted)
         };
 
         /** @brief One candidate's evaluation. */
@@ -112,6 +115,18 @@ namespace errt
         /** @brief Set @p candidates' costs (see the class description); keeps every evaluation. */
         void evaluate(std::vector<Candidate> &candidates);
 
+        /**
+         * @brief evaluate() that stops solving NMPC problems once @p ptc fires: ptc is checked before every round of
+         * solves after the first, so at least one round runs when a candidate needs one; the candidates not solved
+         * then are State::Interrupted (cost NaN, Candidate::interrupted set) and the selection is among those solved
+         * (no longer guaranteed to equal full evaluation; wasInterrupted() says so). Usable as an
+         * ERRT::TerminableEvaluator.
+         */
+        void evaluate(std::vector<Candidate> &candidates, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** @brief True when the last evaluate() stopped early at its termination condition. */
+        bool wasInterrupted() const { return interrupted_; }
+
         /** @brief A function for ERRT::setCandidateEvaluator that calls evaluate() on this object (which must outlive
          * it). */
         std::function<void(std::vector<Candidate> &)> candidateEvaluator();
@@ -147,8 +162,9 @@ namespace errt
         int selected_{-1};
         StageTimes times_;
         std::size_t solves_{0};
+        bool interrupted_{false};
     };
 
-    /** @brief "not_reached", "no_gain", "pruned", "solved" or "failed". */
+    /** @brief "not_reached", "no_gain", "pruned", "solved", "failed" or "interrupted". */
     const char *toString(ExplorationEvaluator::State state);
 }  // namespace errt
