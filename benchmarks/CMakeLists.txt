@@ -12,3 +12,8 @@ add_executable(errt_micro_benchmarks
 target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark benchmark::benchmark_main
   errt_build_options)
+
+# Soak: 1000 exploration calls on changing maps (resident memory), and two planners in two threads
+# (docs/robustness.md). A plain program, not a Google Benchmark.
+add_executable(errt_soak SoakTest.cpp)
+target_link_libraries(errt_soak PRIVATE errt::errt errt_build_options)

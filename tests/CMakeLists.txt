@@ -135,6 +135,22 @@ foreach(case log snapshots bad_input)
   set_tests_properties(cli_bench_planning_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 
+# robustness
+# Bad input to the library's entry points (docs/robustness.md, "Inputs").
+errt_add_test(test_robustness unit/robustness/RobustnessTest.cpp)
+# Every command on bad input: a non-zero exit and one line, never a crash; `errt plan` twice gives the same plan
+# (tests/cli/RobustnessCliTest.cmake).
+foreach(case plan_nonfinite_start plan_bad_bounds plan_bad_counts plan_unknown_planner plan_bad_map_file
+             plan_start_in_obstacle plan_fully_known plan_determinism explore_nonfinite_start explore_bad_resolution
+             explore_bad_time_limit explore_unknown_planner explore_bad_world_file nmpc_bad_path nmpc_bad_state
+             nmpc_bad_config world_bad_input bench_bad_input)
+  add_test(NAME cli_robustness_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_robustness_${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RobustnessCliTest.cmake)
+  set_tests_properties(cli_robustness_${case} PROPERTIES TIMEOUT 300 LABELS cli)
+endforeach()
+
 # cli
 
 # The installed-package consumer: configure, build and run tests/consumer against an install prefix.

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -76,6 +77,180 @@ namespace
             points.push_back(a + (b - a) * (static_cast<double>(i) / pieces));
         return points;
     }
+
+    /** The argument checks of solve() and buildSetup(). */
+    void validate(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds,
+                  const Eigen::VectorXd &state, const errt::ExplorationParameters &parameters)
+    {
+        const std::string error = parameters.validate();
+        if (!error.empty())
+            throw errt::Exception("ExplorationProblem: " + error);
+        if (!tree)
+            throw errt::Exception("ExplorationProblem: the map is null");
+        if (!bounds.isValid())
+            throw errt::Exception(
+                "ExplorationProblem: the bounds are not finite or empty (max must exceed min on every axis)");
+        if (state.size() != 8)
+            throw errt::Exception("ExplorationProblem: the measured state has " + std::to_string(state.size()) +
+                                  " entries; the UAV model needs 8 [p, v, roll, pitch]");
+        if (!state.allFinite())
+            throw errt::Exception("ExplorationProblem: the measured state is not finite");
+    }
+
+    /** What solve() and buildSetup() build alike for one call (see construct() and addEvaluation()). */
+    struct Construction
+    {
+        bool ready{false};  ///< a valid start and at least one goal
+        errt::ExplorationProblem::Outcome outcome{errt::ExplorationProblem::Outcome::NoCandidate};  ///< unless ready
+        std::string message;                                                                        ///< unless ready
+        std::shared_ptr<const errt::PlanningMap> map;
+        std::shared_ptr<ob::RealVectorStateSpace> space;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<og::SimpleSetup> simpleSetup;  // only when asked for; start, goal and objective set on it
+        std::optional<ob::ScopedState<ob::RealVectorStateSpace>> start;
+        bool validStart{false};
+        std::shared_ptr<const errt::SensorVisibility> visibility;  // null unless validStart
+        std::shared_ptr<const errt::InformationGain> gain;         // null unless validStart
+        errt::GoalGenerator::Result goals;
+        // addEvaluation():
+        std::shared_ptr<errt::MultiGoalRegion> region;
+        std::shared_ptr<errt::ExplorationEvaluator> evaluator;
+        std::shared_ptr<errt::ExplorationObjective> objective;
+    };
+
+    /**
+     * Check the arguments, then build the snapshot at g_res, the space information over the bounds, the start, the
+     * sensor visibility, the goals and the information gain. ompl::RNG::setSeed(seed) is called once the space
+     * information exists (after the SimpleSetup, when @p withSimpleSetup: its path simplifier draws from OMPL's seed
+     * sequence) and before anything else that may draw from it, so planners constructed next draw the same samples
+     * for the same inputs.
+     */
+    Construction construct(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds,
+                           const Eigen::VectorXd &state, const errt::ExplorationParameters &parameters,
+                           bool withSimpleSetup)
+    {
+        using errt::ExplorationProblem;
+        validate(tree, bounds, state, parameters);
+        const Eigen::Vector3d robot = state.head<3>();
+        Construction c;
+
+        errt::PlanningMap::Options mapOptions;
+        mapOptions.resolution = parameters.gRes;
+        mapOptions.robotRadius = parameters.robotRadius;
+        mapOptions.unknownIsObstacle = true;
+        c.map = std::make_shared<const errt::PlanningMap>(tree, bounds, mapOptions);
+
+        c.space = std::make_shared<ob::RealVectorStateSpace>(3);
+        ob::RealVectorBounds spaceBounds(3);
+        for (unsigned int i = 0; i < 3; ++i)
+        {
+            spaceBounds.setLow(i, bounds.min[i]);
+            spaceBounds.setHigh(i, bounds.max[i]);
+        }
+        c.space->setBounds(spaceBounds);
+        c.si = std::make_shared<ob::SpaceInformation>(c.space);
+        if (withSimpleSetup)
+            c.simpleSetup = std::make_shared<og::SimpleSetup>(c.si);
+
+        // The seed governs every OMPL RNG created from here on (the planner's, its state samplers). OMPL 1.5.2 logs
+        // an error on every setSeed() after the first RNG of the process, yet restarts its seed sequence all the
+        // same: that message is silenced for this one call.
+        {
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
+            ompl::msg::setLogLevel(level);
+        }
+
+        c.si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(c.si, c.map));
+        c.si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(c.si, c.map));
+        c.si->setup();
+
+        c.start.emplace(c.si);
+        for (unsigned int i = 0; i < 3; ++i)
+            (*c.start)[i] = robot[i];
+        if (!c.si->isValid(c.start->get()))
+        {
+            c.outcome = ExplorationProblem::Outcome::InvalidStart;
+            std::ostringstream out;
+            out << "the robot at (" << robot.x() << ", " << robot.y() << ", " << robot.z() << ") is "
+                << (!bounds.contains(robot)                              ? "outside the bounds"
+                    : c.map->stateAt(robot) == errt::VoxelState::Unknown ? "in unknown space"
+                    : c.map->stateAt(robot) == errt::VoxelState::Occupied
+                        ? "in an occupied voxel"
+                        : "in collision (robot radius " + std::to_string(parameters.robotRadius) + " m)");
+            c.message = out.str();
+            return c;
+        }
+        c.validStart = true;
+        if (c.simpleSetup)
+            c.simpleSetup->setStartState(*c.start);
+
+        const auto lidar = std::make_shared<const errt::LidarModel>(parameters.rS, parameters.thetaS, parameters.lS);
+        c.visibility = std::make_shared<const errt::SensorVisibility>(c.map, lidar);
+        errt::GoalGenerator::Options goalOptions;
+        goalOptions.goalCount = parameters.nGoal;
+        goalOptions.minRobotDistance = parameters.minGoalDistance;
+        goalOptions.useLocalBox = parameters.localBox;
+        goalOptions.localBoxHalfExtent = parameters.localBoxHalfExtent;
+        c.goals = errt::GoalGenerator(c.visibility, goalOptions).generate(robot, parameters.seed);
+        c.gain = std::make_shared<const errt::InformationGain>(c.visibility);
+        if (c.goals.status == errt::GoalGenerator::Status::NoGoalExists)
+        {
+            c.outcome = ExplorationProblem::Outcome::ExplorationComplete;
+            c.message = "exploration complete: no free point of the map sees unknown space";
+            return c;
+        }
+        if (c.goals.goals.empty())
+        {
+            c.outcome = ExplorationProblem::Outcome::NoCandidate;
+            c.message = "no goal: every viewpoint is closer to the robot than min_goal_distance";
+            return c;
+        }
+        c.ready = true;
+        return c;
+    }
+
+    /**
+     * For a ready construction: the MultiGoalRegion of the goals, the NMPC options on @p solver (created on first
+     * use), the ExplorationEvaluator and the ExplorationObjective (K_d, K_nu, K_a) sharing that solver; set on the
+     * SimpleSetup when there is one.
+     */
+    void addEvaluation(Construction &c, const Eigen::VectorXd &state, const errt::ExplorationParameters &parameters,
+                       errt::NmpcSolverPtr &solver)
+    {
+        c.region = std::make_shared<errt::MultiGoalRegion>(c.si);
+        for (const Eigen::Vector3d &g : c.goals.goals)
+        {
+            ob::ScopedState<ob::RealVectorStateSpace> s(c.si);
+            for (unsigned int i = 0; i < 3; ++i)
+                s[i] = g[i];
+            c.region->addGoal(s.get(), parameters.goalRadius);
+        }
+
+        errt::NmpcOptions nmpcOptions;
+        nmpcOptions.horizon = parameters.nP;
+        nmpcOptions.inputWeights = parameters.qU;
+        nmpcOptions.inputRateWeights = parameters.qDu;
+        if (!solver)
+            solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), nmpcOptions);
+        else
+            solver->setOptions(nmpcOptions);
+        errt::ExplorationEvaluator::Options evaluatorOptions;
+        evaluatorOptions.distanceWeight = parameters.kD;
+        evaluatorOptions.gainWeight = parameters.kNu;
+        evaluatorOptions.actuationWeight = parameters.kA;
+        evaluatorOptions.pruning = parameters.pruning;
+        c.evaluator = std::make_shared<errt::ExplorationEvaluator>(c.gain, solver, state, evaluatorOptions);
+        // The tree runs on K_d * length; the evaluator's totals are this objective's path-level totals.
+        c.objective = std::make_shared<errt::ExplorationObjective>(c.si, c.gain, solver, state, parameters.kD,
+                                                                   parameters.kNu, parameters.kA);
+        if (c.simpleSetup)
+        {
+            c.simpleSetup->setGoal(c.region);
+            c.simpleSetup->setOptimizationObjective(c.objective);
+        }
+    }
 }  // namespace
 
 errt::ExplorationProblem::ExplorationProblem() = default;
@@ -95,103 +270,32 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
                                                                  const ob::PlannerTerminationCondition &ptc)
 {
     const ompl::time::point start = ompl::time::now();
-    const std::string error = parameters.validate();
-    if (!error.empty())
-        throw Exception("ExplorationProblem: " + error);
-    if (!tree)
-        throw Exception("ExplorationProblem: the map is null");
-    if (!bounds.isValid())
-        throw Exception("ExplorationProblem: the bounds are not finite or empty (max must exceed min on every axis)");
-    if (state.size() != 8)
-        throw Exception("ExplorationProblem: the measured state has " + std::to_string(state.size()) +
-                        " entries; the UAV model needs 8 [p, v, roll, pitch]");
-    if (!state.allFinite())
-        throw Exception("ExplorationProblem: the measured state is not finite");
-    const Eigen::Vector3d robot = state.head<3>();
-
     Result result;
     result.status = ob::PlannerStatus::UNKNOWN;
 
-    // The seed governs every OMPL RNG created from here on (the planner's, its state samplers). OMPL 1.5.2 logs an
-    // error on every setSeed() after the first RNG of the process, yet restarts its seed sequence all the same:
-    // that message is silenced for this one call.
-    {
-        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
-        ompl::msg::setLogLevel(level);
-    }
-
     // Goals stage: one snapshot, one visibility index, the goals.
     ompl::time::point stage = ompl::time::now();
-    PlanningMap::Options mapOptions;
-    mapOptions.resolution = parameters.gRes;
-    mapOptions.robotRadius = parameters.robotRadius;
-    mapOptions.unknownIsObstacle = true;
-    const auto map = std::make_shared<const PlanningMap>(tree, bounds, mapOptions);
-
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-    ob::RealVectorBounds spaceBounds(3);
-    for (unsigned int i = 0; i < 3; ++i)
+    Construction built = construct(tree, bounds, state, parameters, false);
+    const Eigen::Vector3d robot = state.head<3>();
+    const ob::SpaceInformationPtr &si = built.si;
+    const ob::ScopedState<ob::RealVectorStateSpace> &startState = *built.start;
+    if (built.validStart)
     {
-        spaceBounds.setLow(i, bounds.min[i]);
-        spaceBounds.setHigh(i, bounds.max[i]);
+        result.goalStatus = built.goals.status;
+        result.goalFallback = built.goals.usedFallback;
+        result.goals = built.goals.goals;
     }
-    space->setBounds(spaceBounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<OctoMapValidityChecker>(si, map));
-    si->setMotionValidator(std::make_shared<VoxelMotionValidator>(si, map));
-    si->setup();
-
-    ob::ScopedState<ob::RealVectorStateSpace> startState(si);
-    for (unsigned int i = 0; i < 3; ++i)
-        startState[i] = robot[i];
-    if (!si->isValid(startState.get()))
-    {
-        result.outcome = Outcome::InvalidStart;
-        result.status = ob::PlannerStatus::INVALID_START;
-        std::ostringstream out;
-        out << "the robot at (" << robot.x() << ", " << robot.y() << ", " << robot.z() << ") is "
-            << (!bounds.contains(robot)                      ? "outside the bounds"
-                : map->stateAt(robot) == VoxelState::Unknown ? "in unknown space"
-                : map->stateAt(robot) == VoxelState::Occupied
-                    ? "in an occupied voxel"
-                    : "in collision (robot radius " + std::to_string(parameters.robotRadius) + " m)");
-        result.message = out.str();
-        result.times.goals = secondsSince(stage);
-        result.times.total = secondsSince(start);
-        return result;
-    }
-
-    const auto lidar = std::make_shared<const LidarModel>(parameters.rS, parameters.thetaS, parameters.lS);
-    const auto visibility = std::make_shared<const SensorVisibility>(map, lidar);
-    GoalGenerator::Options goalOptions;
-    goalOptions.goalCount = parameters.nGoal;
-    goalOptions.minRobotDistance = parameters.minGoalDistance;
-    goalOptions.useLocalBox = parameters.localBox;
-    goalOptions.localBoxHalfExtent = parameters.localBoxHalfExtent;
-    const GoalGenerator generator(visibility, goalOptions);
-    const GoalGenerator::Result goals = generator.generate(robot, parameters.seed);
-    result.goalStatus = goals.status;
-    result.goalFallback = goals.usedFallback;
-    result.goals = goals.goals;
     result.times.goals = secondsSince(stage);
-    if (goals.status == GoalGenerator::Status::NoGoalExists)
+    if (!built.ready)
     {
-        result.outcome = Outcome::ExplorationComplete;
-        result.status = ob::PlannerStatus::INVALID_GOAL;
-        result.message = "exploration complete: no free point of the map sees unknown space";
+        result.outcome = built.outcome;
+        result.status = built.validStart ? ob::PlannerStatus::INVALID_GOAL : ob::PlannerStatus::INVALID_START;
+        result.message = built.message;
         result.times.total = secondsSince(start);
         return result;
     }
-    if (goals.goals.empty())
-    {
-        result.outcome = Outcome::NoCandidate;
-        result.status = ob::PlannerStatus::INVALID_GOAL;
-        result.message = "no goal: every viewpoint is closer to the robot than min_goal_distance";
-        result.times.total = secondsSince(start);
-        return result;
-    }
+    const std::shared_ptr<const SensorVisibility> &visibility = built.visibility;
+    const GoalGenerator::Result &goals = built.goals;
 
     if (parameters.planner == Planner::NBVP || parameters.planner == Planner::Frontier)
     {
@@ -253,36 +357,13 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         return result;
     }
 
+    addEvaluation(built, state, parameters, solver_);
+    const std::shared_ptr<MultiGoalRegion> &region = built.region;
+    ExplorationEvaluator &evaluator = *built.evaluator;
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->addStartState(startState);
-    auto region = std::make_shared<MultiGoalRegion>(si);
-    for (const Eigen::Vector3d &g : goals.goals)
-    {
-        ob::ScopedState<ob::RealVectorStateSpace> s(si);
-        for (unsigned int i = 0; i < 3; ++i)
-            s[i] = g[i];
-        region->addGoal(s.get(), parameters.goalRadius);
-    }
     pdef->setGoal(region);
-
-    NmpcOptions nmpcOptions;
-    nmpcOptions.horizon = parameters.nP;
-    nmpcOptions.inputWeights = parameters.qU;
-    nmpcOptions.inputRateWeights = parameters.qDu;
-    if (!solver_)
-        solver_ = std::make_shared<NmpcSolver>(std::make_shared<const UavModel>(), nmpcOptions);
-    else
-        solver_->setOptions(nmpcOptions);
-    ExplorationEvaluator::Options evaluatorOptions;
-    evaluatorOptions.distanceWeight = parameters.kD;
-    evaluatorOptions.gainWeight = parameters.kNu;
-    evaluatorOptions.actuationWeight = parameters.kA;
-    evaluatorOptions.pruning = parameters.pruning;
-    const auto gain = std::make_shared<const InformationGain>(visibility);
-    ExplorationEvaluator evaluator(gain, solver_, state, evaluatorOptions);
-    // The tree runs on K_d * length; the evaluator's totals are this objective's path-level totals.
-    pdef->setOptimizationObjective(
-        std::make_shared<ExplorationObjective>(si, gain, solver_, state, parameters.kD, parameters.kNu, parameters.kA));
+    pdef->setOptimizationObjective(built.objective);
 
     if (parameters.planner == Planner::ERRT)
     {
@@ -359,7 +440,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
             result.outcome = Outcome::Selected;
             result.status = ob::PlannerStatus::EXACT_SOLUTION;
             const Candidate &c = result.candidates[static_cast<std::size_t>(result.selected)];
-            const StatePosition position(*space);
+            const StatePosition position(*built.space);
             for (const ob::State *s : c.path->getStates())
                 result.path.push_back(position.position(s));
             std::ostringstream out;
@@ -398,112 +479,22 @@ errt::ExplorationProblem::Setup errt::ExplorationProblem::buildSetup(std::shared
                                                                      const Bounds &bounds, const Eigen::VectorXd &state,
                                                                      const Parameters &parameters)
 {
-    // The same checks and the same construction as solve(), stopping before the planner.
-    const std::string error = parameters.validate();
-    if (!error.empty())
-        throw Exception("ExplorationProblem: " + error);
-    if (!tree)
-        throw Exception("ExplorationProblem: the map is null");
-    if (!bounds.isValid())
-        throw Exception("ExplorationProblem: the bounds are not finite or empty (max must exceed min on every axis)");
-    if (state.size() != 8)
-        throw Exception("ExplorationProblem: the measured state has " + std::to_string(state.size()) +
-                        " entries; the UAV model needs 8 [p, v, roll, pitch]");
-    if (!state.allFinite())
-        throw Exception("ExplorationProblem: the measured state is not finite");
-    const Eigen::Vector3d robot = state.head<3>();
-
+    Construction c = construct(tree, bounds, state, parameters, true);
+    if (c.ready)
+        addEvaluation(c, state, parameters, solver_);
     Setup setup;
+    setup.ready = c.ready;
+    setup.outcome = c.outcome;
+    setup.message = c.message;
     setup.parameters = parameters;
     setup.state = state;
-
-    PlanningMap::Options mapOptions;
-    mapOptions.resolution = parameters.gRes;
-    mapOptions.robotRadius = parameters.robotRadius;
-    mapOptions.unknownIsObstacle = true;
-    setup.map = std::make_shared<const PlanningMap>(tree, bounds, mapOptions);
-
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-    ob::RealVectorBounds spaceBounds(3);
-    for (unsigned int i = 0; i < 3; ++i)
-    {
-        spaceBounds.setLow(i, bounds.min[i]);
-        spaceBounds.setHigh(i, bounds.max[i]);
-    }
-    space->setBounds(spaceBounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    setup.simpleSetup = std::make_shared<og::SimpleSetup>(si);
-    // Seeded after the SimpleSetup (its path simplifier draws from OMPL's seed sequence): planners constructed next
-    // draw the same samples for the same inputs.
-    {
-        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
-        ompl::msg::setLogLevel(level);
-    }
-    si->setStateValidityChecker(std::make_shared<OctoMapValidityChecker>(si, setup.map));
-    si->setMotionValidator(std::make_shared<VoxelMotionValidator>(si, setup.map));
-    si->setup();
-
-    ob::ScopedState<ob::RealVectorStateSpace> startState(si);
-    for (unsigned int i = 0; i < 3; ++i)
-        startState[i] = robot[i];
-    if (!si->isValid(startState.get()))
-    {
-        setup.outcome = Outcome::InvalidStart;
-        std::ostringstream out;
-        out << "the robot at (" << robot.x() << ", " << robot.y() << ", " << robot.z() << ") is not a valid state "
-            << (!bounds.contains(robot) ? "(outside the bounds)" : "(in collision or in unknown space)");
-        setup.message = out.str();
-        return setup;
-    }
-    setup.simpleSetup->setStartState(startState);
-
-    const auto lidar = std::make_shared<const LidarModel>(parameters.rS, parameters.thetaS, parameters.lS);
-    setup.visibility = std::make_shared<const SensorVisibility>(setup.map, lidar);
-    GoalGenerator::Options goalOptions;
-    goalOptions.goalCount = parameters.nGoal;
-    goalOptions.minRobotDistance = parameters.minGoalDistance;
-    goalOptions.useLocalBox = parameters.localBox;
-    goalOptions.localBoxHalfExtent = parameters.localBoxHalfExtent;
-    setup.goals = GoalGenerator(setup.visibility, goalOptions).generate(robot, parameters.seed);
-    setup.gain = std::make_shared<const InformationGain>(setup.visibility);
-    if (setup.goals.status == GoalGenerator::Status::NoGoalExists || setup.goals.goals.empty())
-    {
-        setup.outcome = setup.goals.status == GoalGenerator::Status::NoGoalExists ? Outcome::ExplorationComplete
-                                                                                  : Outcome::NoCandidate;
-        setup.message = setup.goals.status == GoalGenerator::Status::NoGoalExists
-                            ? "exploration complete: no free point of the map sees unknown space"
-                            : "no goal: every viewpoint is closer to the robot than min_goal_distance";
-        return setup;
-    }
-    setup.goalRegion = std::make_shared<MultiGoalRegion>(si);
-    for (const Eigen::Vector3d &g : setup.goals.goals)
-    {
-        ob::ScopedState<ob::RealVectorStateSpace> s(si);
-        for (unsigned int i = 0; i < 3; ++i)
-            s[i] = g[i];
-        setup.goalRegion->addGoal(s.get(), parameters.goalRadius);
-    }
-    setup.simpleSetup->setGoal(setup.goalRegion);
-
-    NmpcOptions nmpcOptions;
-    nmpcOptions.horizon = parameters.nP;
-    nmpcOptions.inputWeights = parameters.qU;
-    nmpcOptions.inputRateWeights = parameters.qDu;
-    if (!solver_)
-        solver_ = std::make_shared<NmpcSolver>(std::make_shared<const UavModel>(), nmpcOptions);
-    else
-        solver_->setOptions(nmpcOptions);
-    ExplorationEvaluator::Options evaluatorOptions;
-    evaluatorOptions.distanceWeight = parameters.kD;
-    evaluatorOptions.gainWeight = parameters.kNu;
-    evaluatorOptions.actuationWeight = parameters.kA;
-    evaluatorOptions.pruning = parameters.pruning;
-    setup.evaluator = std::make_shared<ExplorationEvaluator>(setup.gain, solver_, state, evaluatorOptions);
-    setup.objective = std::make_shared<ExplorationObjective>(si, setup.gain, solver_, state, parameters.kD,
-                                                             parameters.kNu, parameters.kA);
-    setup.simpleSetup->setOptimizationObjective(setup.objective);
-    setup.ready = true;
+    setup.simpleSetup = c.simpleSetup;
+    setup.map = c.map;
+    setup.visibility = c.visibility;
+    setup.gain = c.gain;
+    setup.goalRegion = c.region;
+    setup.objective = c.objective;
+    setup.evaluator = c.evaluator;
+    setup.goals = c.goals;
     return setup;
 }

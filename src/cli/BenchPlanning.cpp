@@ -303,24 +303,9 @@ namespace
                                "--planners: unknown planner '" + p + "'; known: errt, rrtstar, nbvp, errt_nonmpc");
         errt::cli::require(!args.planners.empty(), "--planners: the list is empty");
 
-        errt::ExplorationProblem::Parameters parameters;
-        if (!args.config.empty())
-        {
-            try
-            {
-                errt::cli::loadPlannerConfig(args.config, parameters);
-            }
-            catch (const errt::cli::CliError &e)
-            {
-                throw errt::cli::CliError(std::string("--config: ") + e.what());
-            }
-        }
-        if (args.config.empty() || args.goalsOption->count() > 0)
-            parameters.nGoal = args.goals;
-        if (args.config.empty() || args.iterationsOption->count() > 0)
-            parameters.iter = args.iterations;
-        if (args.config.empty() || args.seedOption->count() > 0)
-            parameters.seed = args.seed;
+        errt::ExplorationProblem::Parameters parameters =
+            errt::cli::plannerParametersFromOptions(args.config, *args.goalsOption, args.goals, *args.iterationsOption,
+                                                    args.iterations, *args.seedOption, args.seed);
         parameters.planner = errt::ExplorationPlanner::ERRT;
         const std::string invalid = parameters.validate();
         errt::cli::require(invalid.empty(), invalid);
@@ -522,13 +507,13 @@ void errt::cli::registerBenchPlanningCommand(CLI::App &bench)
                     "below override it");
     args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
                             ->capture_default_str()
-                            ->check(CLI::PositiveNumber);
+                            ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
     args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations of ERRT and RRT*")
                                  ->capture_default_str()
-                                 ->check(CLI::PositiveNumber);
+                                 ->check(CLI::Range(1u, 100000000u));
     args->seedOption = cmd->add_option("--seed", args->seed, "Seed of the goals and of the planners' RNGs (>= 1)")
                            ->capture_default_str()
-                           ->check(CLI::PositiveNumber);
+                           ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
     cmd->add_flag("--no-database", args->noDatabase, "Do not run ompl_benchmark_statistics");
     cmd->add_flag("--quiet", args->quiet, "No progress bar");
     cmd->callback([args] { run(*args); });

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -54,6 +55,10 @@ namespace
 
     void explore(const ExploreArgs &args)
     {
+        // NaN passes CLI::NonNegativeNumber, and its message prints DBL_MAX in full: checked here instead.
+        errt::cli::require(
+            std::isfinite(args.resolution) && args.resolution >= 0.0,
+            "--resolution: " + std::to_string(args.resolution) + " must be a finite number >= 0 (0: the world's own)");
         std::optional<Eigen::Vector3d> start;
         if (!args.start.empty())
             start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);
@@ -148,8 +153,7 @@ void errt::cli::registerExploreCommand(CLI::App &app)
         ->capture_default_str();
     cmd->add_option("--start", args->start, "Start position X Y Z (default: the world's start)")->expected(3);
     cmd->add_option("--resolution", args->resolution,
-                    "Grid the mission plans and simulates on [m] (default: the world's own)")
-        ->check(CLI::NonNegativeNumber);
+                    "Grid the mission plans and simulates on [m] (default: the world's own)");
     cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
     cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s]")->capture_default_str();

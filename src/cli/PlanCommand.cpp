@@ -92,24 +92,9 @@ namespace
             throw errt::cli::CliError(out.str());
         }
 
-        errt::ExplorationProblem::Parameters p;
-        if (!args.config.empty())
-        {
-            try
-            {
-                errt::cli::loadPlannerConfig(args.config, p);
-            }
-            catch (const errt::cli::CliError &e)
-            {
-                throw errt::cli::CliError(std::string("--config: ") + e.what());
-            }
-        }
-        if (args.config.empty() || args.goalsOption->count() > 0)
-            p.nGoal = args.goals;
-        if (args.config.empty() || args.iterationsOption->count() > 0)
-            p.iter = args.iterations;
-        if (args.config.empty() || args.seedOption->count() > 0)
-            p.seed = args.seed;
+        errt::ExplorationProblem::Parameters p =
+            errt::cli::plannerParametersFromOptions(args.config, *args.goalsOption, args.goals, *args.iterationsOption,
+                                                    args.iterations, *args.seedOption, args.seed);
         if (args.config.empty() || args.plannerOption->count() > 0)
             errt::plannerFromString(args.planner, p.planner);  // checked by the option
         const std::string invalid = p.validate();
@@ -192,12 +177,13 @@ void errt::cli::registerPlanCommand(CLI::App &app)
                     "below override it");
     args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
                             ->capture_default_str()
-                            ->check(CLI::PositiveNumber);
+                            ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
     args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations")
                                  ->capture_default_str()
-                                 ->check(CLI::PositiveNumber);
-    args->seedOption =
-        cmd->add_option("--seed", args->seed, "Random seed (>= 1)")->capture_default_str()->check(CLI::PositiveNumber);
+                                 ->check(CLI::Range(1u, 100000000u));
+    args->seedOption = cmd->add_option("--seed", args->seed, "Random seed (>= 1)")
+                           ->capture_default_str()
+                           ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
     args->plannerOption =
         cmd->add_option("--planner", args->planner,
                         "errt, rrtstar (OMPL's RRT* toward the same goals), nbvp (next-best view: its first edge) or "

@@ -4,6 +4,8 @@
 #include "PlannerPresets.h"
 #include "YamlFields.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -142,4 +144,29 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
         throw CliError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
     }
     return parsePlannerConfig(node, source, parameters, sections);
+}
+
+errt::ExplorationProblem::Parameters errt::cli::plannerParametersFromOptions(
+    const std::string &config, const CLI::Option &goalsOption, std::size_t goals, const CLI::Option &iterationsOption,
+    unsigned int iterations, const CLI::Option &seedOption, std::uint64_t seed)
+{
+    ExplorationProblem::Parameters p;
+    if (!config.empty())
+    {
+        try
+        {
+            loadPlannerConfig(config, p);
+        }
+        catch (const CliError &e)
+        {
+            throw CliError(std::string("--config: ") + e.what());
+        }
+    }
+    if (config.empty() || goalsOption.count() > 0)
+        p.nGoal = goals;
+    if (config.empty() || iterationsOption.count() > 0)
+        p.iter = iterations;
+    if (config.empty() || seedOption.count() > 0)
+        p.seed = seed;
+    return p;
 }

@@ -127,10 +127,30 @@ Eigen::Vector3d errt::cli::yamlVector3(const std::string &source, const std::str
         return Eigen::Vector3d::Constant(yamlNumber(source, key, node));
     if (!node.IsSequence() || node.size() != 3)
         throw CliError(yamlWhere(source, key, node) + ": expected a list of 3 numbers or one number");
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i)
+    return yamlVector(source, key, node, 3);
+}
+
+Eigen::VectorXd errt::cli::yamlVector(const std::string &source, const std::string &key, const YAML::Node &node,
+                                      std::size_t size)
+{
+    if (!node.IsSequence() || node.size() != size)
+        throw CliError(yamlWhere(source, key, node) + ": expected a list of " + std::to_string(size) + " numbers");
+    Eigen::VectorXd v(static_cast<Eigen::Index>(size));
+    for (std::size_t i = 0; i < size; ++i)
         v[static_cast<Eigen::Index>(i)] = yamlNumber(source, key + "[" + std::to_string(i) + "]", node[i]);
     return v;
+}
+
+std::string errt::cli::yamlChoice(const std::string &source, const std::string &key, const YAML::Node &node,
+                                  const std::vector<std::string> &allowed)
+{
+    if (node.IsScalar() && std::find(allowed.begin(), allowed.end(), node.Scalar()) != allowed.end())
+        return node.Scalar();
+    std::string list;
+    for (const std::string &a : allowed)
+        list += (list.empty() ? "" : ", ") + a;
+    throw CliError(yamlWhere(source, key, node) + ": expected one of " + list +
+                   (node.IsScalar() ? ", got '" + node.Scalar() + "'" : ""));
 }
 
 void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
@@ -139,7 +159,8 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
     if (node.IsNull())
         return;
     if (!node.IsMap())
-        throw CliError(source + ": '" + what + "' must be a map of keys to values");
+        throw CliError(source + ": " + (what.empty() ? "the configuration" : "'" + what + "'") +
+                       " must be a map of keys to values");
     for (const auto &entry : node)
     {
         const std::string key = entry.first.as<std::string>();
@@ -152,7 +173,7 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
         std::vector<std::string> known;
         for (const auto &h : handlers)
             known.push_back(h.first);
-        throw CliError(yamlUnknownKey(source, what + "." + key, entry.first, known));
+        throw CliError(yamlUnknownKey(source, what.empty() ? key : what + "." + key, entry.first, known));
     }
 }
 
@@ -164,7 +185,7 @@ YAML::Node errt::cli::yamlLoadFile(const std::string &path)
     }
     catch (const YAML::BadFile &)
     {
-        throw CliError("cannot read '" + path + "'");
+        throw CliError("cannot read config file '" + path + "'");
     }
     catch (const YAML::Exception &e)
     {

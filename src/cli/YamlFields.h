@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
@@ -25,12 +26,19 @@ namespace errt::cli
     bool yamlBoolean(const std::string &source, const std::string &key, const YAML::Node &node);
     /** @brief A list of 3 numbers, or one number for all three, else CliError naming @p key. */
     Eigen::Vector3d yamlVector3(const std::string &source, const std::string &key, const YAML::Node &node);
+    /** @brief A list of exactly @p size numbers, else CliError naming @p key. */
+    Eigen::VectorXd yamlVector(const std::string &source, const std::string &key, const YAML::Node &node,
+                               std::size_t size);
+    /** @brief One of the strings @p allowed, else CliError naming @p key and listing them. */
+    std::string yamlChoice(const std::string &source, const std::string &key, const YAML::Node &node,
+                           const std::vector<std::string> &allowed);
 
     /** @brief One handler per allowed key. */
     using YamlHandlers = std::map<std::string, std::function<void(const YAML::Node &)>>;
     /**
      * @brief Strict map parsing: calls the handler of every key of the map @p node; an unknown key is a CliError
-     * naming it and @p source and suggesting the closest known key. @p what names the map in messages.
+     * naming it and @p source and suggesting the closest known key. @p what names the map in messages and prefixes
+     * its keys ("what.key"); empty for the top level of a file. A null @p node (an empty map) calls no handler.
      */
     void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                       const YamlHandlers &handlers);

@@ -1,5 +1,7 @@
 #include <errt/mission/DiscoverableSpace.h>
 
+#include "../sensor/WindowAny.h"
+
 #include <errt/Exception.h>
 #include <errt/map/PlanningMap.h>
 #include <errt/sensor/SensorModel.h>
@@ -85,36 +87,6 @@ namespace
         for (auto &f : out.face)
             nearestFirst(f);
         return out;
-    }
-
-    /** Sliding-window OR along @p axis of a dense x-fastest array: out[i] = any(in[i + lo .. i + hi]). */
-    void windowAny(const std::vector<std::uint8_t> &in, std::vector<std::uint8_t> &out, const Eigen::Vector3i &dims,
-                   int axis, int lo, int hi)
-    {
-        const int n = dims[axis];
-        const std::size_t stride = axis == 0 ? 1
-                                             : (axis == 1 ? static_cast<std::size_t>(dims.x())
-                                                          : static_cast<std::size_t>(dims.x()) * dims.y());
-        const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-        std::vector<int> prefix(static_cast<std::size_t>(n) + 1);
-        Eigen::Vector3i v(0, 0, 0);
-        for (v[a2] = 0; v[a2] < dims[a2]; ++v[a2])
-            for (v[a1] = 0; v[a1] < dims[a1]; ++v[a1])
-            {
-                v[axis] = 0;
-                const std::size_t base =
-                    static_cast<std::size_t>(v.x()) +
-                    static_cast<std::size_t>(dims.x()) *
-                        (static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(dims.y()) * v.z());
-                prefix[0] = 0;
-                for (int i = 0; i < n; ++i)
-                    prefix[i + 1] = prefix[i] + (in[base + i * stride] != 0);
-                for (int i = 0; i < n; ++i)
-                {
-                    const int a = std::clamp(i + lo, 0, n), b = std::clamp(i + hi + 1, 0, n);
-                    out[base + i * stride] = b > a && prefix[b] > prefix[a];
-                }
-            }
     }
 }  // namespace
 
@@ -209,7 +181,7 @@ errt::DiscoverableSpace::DiscoverableSpace(const World &world, const SensorModel
     for (int a = 0; a < 3; ++a)
     {
         // position = target - d with d in [lo, hi]: a target is near when some position in [q - hi, q - lo] is.
-        windowAny(near, scratch, latticeDims_, a, -offsets.hi[a], -offsets.lo[a]);
+        detail::windowAny(near, scratch, latticeDims_, a, -offsets.hi[a], -offsets.lo[a]);
         near.swap(scratch);
     }
 

@@ -1,5 +1,7 @@
 #include <errt/sensor/SensorVisibility.h>
 
+#include "WindowAny.h"
+
 #include <errt/Exception.h>
 
 #include <algorithm>
@@ -24,37 +26,35 @@ namespace
         const int i = static_cast<int>(x);
         return x > i ? i + 1 : i;
     }
-
-    /** Sliding-window OR along one axis: out[i] = any(in[i + lo .. i + hi]) (clipped to the line). */
-    void windowAny(const std::vector<std::uint8_t> &in, std::vector<std::uint8_t> &out, const Eigen::Vector3i &dims,
-                   int axis, int lo, int hi)
-    {
-        const int n = dims[axis];
-        const std::size_t stride = axis == 0 ? 1
-                                             : (axis == 1 ? static_cast<std::size_t>(dims.x())
-                                                          : static_cast<std::size_t>(dims.x()) * dims.y());
-        const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-        std::vector<int> prefix(n + 1);
-        Eigen::Vector3i v(0, 0, 0);
-        for (v[a2] = 0; v[a2] < dims[a2]; ++v[a2])
-            for (v[a1] = 0; v[a1] < dims[a1]; ++v[a1])
-            {
-                v[axis] = 0;
-                const std::size_t base =
-                    static_cast<std::size_t>(v.x()) +
-                    static_cast<std::size_t>(dims.x()) *
-                        (static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(dims.y()) * v.z());
-                prefix[0] = 0;
-                for (int i = 0; i < n; ++i)
-                    prefix[i + 1] = prefix[i] + (in[base + i * stride] != 0);
-                for (int i = 0; i < n; ++i)
-                {
-                    const int a = std::clamp(i + lo, 0, n), b = std::clamp(i + hi + 1, 0, n);
-                    out[base + i * stride] = b > a && prefix[b] > prefix[a];
-                }
-            }
-    }
 }  // namespace
+
+void errt::detail::windowAny(const std::vector<std::uint8_t> &in, std::vector<std::uint8_t> &out,
+                             const Eigen::Vector3i &dims, int axis, int lo, int hi)
+{
+    const int n = dims[axis];
+    const std::size_t stride =
+        axis == 0 ? 1
+                  : (axis == 1 ? static_cast<std::size_t>(dims.x()) : static_cast<std::size_t>(dims.x()) * dims.y());
+    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+    std::vector<int> prefix(static_cast<std::size_t>(n) + 1);
+    Eigen::Vector3i v(0, 0, 0);
+    for (v[a2] = 0; v[a2] < dims[a2]; ++v[a2])
+        for (v[a1] = 0; v[a1] < dims[a1]; ++v[a1])
+        {
+            v[axis] = 0;
+            const std::size_t base = static_cast<std::size_t>(v.x()) +
+                                     static_cast<std::size_t>(dims.x()) *
+                                         (static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(dims.y()) * v.z());
+            prefix[0] = 0;
+            for (int i = 0; i < n; ++i)
+                prefix[i + 1] = prefix[i] + (in[base + i * stride] != 0);
+            for (int i = 0; i < n; ++i)
+            {
+                const int a = std::clamp(i + lo, 0, n), b = std::clamp(i + hi + 1, 0, n);
+                out[base + i * stride] = b > a && prefix[b] > prefix[a];
+            }
+        }
+}
 
 errt::SensorVisibility::SensorVisibility(std::shared_ptr<const PlanningMap> map,
                                          std::shared_ptr<const SensorModel> sensor)
@@ -264,9 +264,9 @@ std::vector<std::uint8_t> errt::SensorVisibility::viewpointCandidateMask() const
         hi[i] = static_cast<int>(std::floor(extent_.max[i] * inv + kIndexSlack));
     }
     std::vector<std::uint8_t> a(frontier_), b(frontier_.size());
-    windowAny(a, b, m.dims(), 0, lo.x(), hi.x());
-    windowAny(b, a, m.dims(), 1, lo.y(), hi.y());
-    windowAny(a, b, m.dims(), 2, lo.z(), hi.z());
+    detail::windowAny(a, b, m.dims(), 0, lo.x(), hi.x());
+    detail::windowAny(b, a, m.dims(), 1, lo.y(), hi.y());
+    detail::windowAny(a, b, m.dims(), 2, lo.z(), hi.z());
     const std::vector<std::uint8_t> &s = m.states();
     const auto freeState = static_cast<std::uint8_t>(VoxelState::Free);
     for (std::size_t i = 0; i < b.size(); ++i)

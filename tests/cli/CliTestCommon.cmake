@@ -2,13 +2,18 @@
 
 # run(<expected> args...): runs errt with args and sets OUT, ERR and RC in the caller. <expected> is `ok` (exit 0)
 # or a regular expression the one-line error must match after "errt: error: " (bad input: a non-zero exit and
-# exactly one line on stderr). TIMEOUT (seconds, default 120) may be set by the caller.
+# exactly one line on stderr). TIMEOUT (seconds, default 120) and RUN_DIRECTORY (the working directory, default the
+# script's) may be set by the caller.
 function(run expected)
   if(NOT DEFINED TIMEOUT)
     set(TIMEOUT 120)
   endif()
+  set(directory)
+  if(DEFINED RUN_DIRECTORY)
+    set(directory WORKING_DIRECTORY "${RUN_DIRECTORY}")
+  endif()
   execute_process(COMMAND "${ERRT}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-    TIMEOUT ${TIMEOUT})
+    TIMEOUT ${TIMEOUT} ${directory})
   set(OUT "${out}" PARENT_SCOPE)
   set(ERR "${err}" PARENT_SCOPE)
   set(RC "${rc}" PARENT_SCOPE)

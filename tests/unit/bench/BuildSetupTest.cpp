@@ -1,5 +1,7 @@
 // ExplorationProblem::buildSetup(): the problem of one call, built as solve() builds it (what `errt bench planning`
 // and the planner benchmarks run every planner on).
+#include "planners/PlannerTestSetup.h"
+
 #include <errt/Exception.h>
 #include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
@@ -20,31 +22,23 @@
 
 namespace
 {
-    struct Cave
-    {
-        errt::World world = errt::CaveGenerator(errt::CaveOptions::paperCave(1)).generate();
-        std::shared_ptr<const octomap::OcTree> known = world.partiallyKnown(0.3);
-    };
+    using Cave = errt::test::PaperCave;
 
+    /** 800 iterations, 12 goals. */
     errt::ExplorationProblem::Parameters parameters(std::uint64_t seed)
     {
-        errt::ExplorationProblem::Parameters p;
-        p.iter = 800;
-        p.nGoal = 12;
-        p.nP = 20;
-        p.seed = seed;
-        return p;
+        return errt::test::testParameters(seed, 800, 12);
     }
 }  // namespace
 
 TEST(BuildSetup, SameProblemAsSolve)
 {
-    const Cave cave;
-    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(*cave.world.start());
+    const Cave cave(1);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
     errt::ExplorationProblem problem;
     const auto p = parameters(3);
-    const errt::ExplorationProblem::Result solved = problem.solve(cave.known, cave.world.bounds(), x0, p);
-    const errt::ExplorationProblem::Setup setup = problem.buildSetup(cave.known, cave.world.bounds(), x0, p);
+    const errt::ExplorationProblem::Result solved = problem.solve(cave.known, cave.world->bounds(), x0, p);
+    const errt::ExplorationProblem::Setup setup = problem.buildSetup(cave.known, cave.world->bounds(), x0, p);
     ASSERT_TRUE(setup.ready) << setup.message;
     ASSERT_TRUE(setup.simpleSetup && setup.goalRegion && setup.objective && setup.evaluator && setup.gain);
     EXPECT_EQ(setup.goals.goals, solved.goals);
@@ -77,7 +71,7 @@ TEST(BuildSetup, SameProblemAsSolve)
     ASSERT_GE(solved.selected, 0);
     ASSERT_GE(first->getSelected(), 0);
     EXPECT_TRUE(pdef->hasExactSolution());
-    const auto again = plan(problem.buildSetup(cave.known, cave.world.bounds(), x0, p));
+    const auto again = plan(problem.buildSetup(cave.known, cave.world->bounds(), x0, p));
     EXPECT_EQ(again->getSelected(), first->getSelected());
     for (std::size_t i = 0; i < first->getCandidates().size(); ++i)
     {
@@ -91,11 +85,11 @@ TEST(BuildSetup, SameProblemAsSolve)
 
 TEST(BuildSetup, ReportsInvalidStartAndBadInput)
 {
-    const Cave cave;
+    const Cave cave(1);
     errt::ExplorationProblem problem;
     // (0.5, 8.5, 0.5) is unknown space in the 30 % snapshot (as in the `errt plan` tests).
     const auto setup =
-        problem.buildSetup(cave.known, cave.world.bounds(),
+        problem.buildSetup(cave.known, cave.world->bounds(),
                            errt::ExplorationProblem::uavState(Eigen::Vector3d(0.5, 8.5, 0.5)), parameters(1));
     EXPECT_FALSE(setup.ready);
     EXPECT_EQ(setup.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
@@ -104,10 +98,10 @@ TEST(BuildSetup, ReportsInvalidStartAndBadInput)
 
     auto bad = parameters(1);
     bad.iter = 0;
-    EXPECT_THROW(problem.buildSetup(cave.known, cave.world.bounds(),
-                                    errt::ExplorationProblem::uavState(*cave.world.start()), bad),
-                 errt::Exception);
-    EXPECT_THROW(problem.buildSetup(nullptr, cave.world.bounds(),
-                                    errt::ExplorationProblem::uavState(*cave.world.start()), parameters(1)),
+    EXPECT_THROW(
+        problem.buildSetup(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), bad),
+        errt::Exception);
+    EXPECT_THROW(problem.buildSetup(nullptr, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start),
+                                    parameters(1)),
                  errt::Exception);
 }

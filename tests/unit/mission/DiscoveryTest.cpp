@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ExpectThrow.h"
 #include "TestMaps.h"
 
 #include <cmath>
@@ -73,19 +74,7 @@ namespace
         return sim.index().linearIndex(Eigen::Vector3i(x, 1, 1));
     }
 
-    template <typename F>
-    void expectThrowMentioning(F &&f, const std::string &word)
-    {
-        try
-        {
-            f();
-            ADD_FAILURE() << "no exception; expected one mentioning '" << word << "'";
-        }
-        catch (const errt::Exception &e)
-        {
-            EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
-        }
-    }
+    using errt::test::expectThrowMentioning;
 }  // namespace
 
 TEST(WorldIndex, MatchesTheWorldGrid)

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ExpectThrow.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -103,19 +105,7 @@ namespace
         return t;
     }
 
-    template <typename F>
-    void expectThrowMentioning(F &&f, const std::string &word)
-    {
-        try
-        {
-            f();
-            ADD_FAILURE() << "no exception; expected one mentioning '" << word << "'";
-        }
-        catch (const errt::Exception &e)
-        {
-            EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
-        }
-    }
+    using errt::test::expectThrowMentioning;
 }  // namespace
 
 TEST(VehicleSimulator, HoverInputKeepsTheVehicleInPlace)

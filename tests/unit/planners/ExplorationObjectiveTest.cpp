@@ -1,6 +1,8 @@
 // ExplorationObjective (the combined MultiOptimizationObjective), ERRT's objective-driven evaluation and its
 // termination, and the goal-sampling parameters of ExplorationProblem, on the paper cave.
 
+#include "PlannerTestSetup.h"
+
 #include <errt/Exception.h>
 #include <errt/exploration/GoalGenerator.h>
 #include <errt/exploration/InformationGain.h>
@@ -41,29 +43,8 @@ namespace ob = ompl::base;
 
 namespace
 {
-    struct Cave
-    {
-        std::shared_ptr<errt::World> world;
-        std::shared_ptr<const octomap::OcTree> known;
-        Eigen::Vector3d start;
-
-        explicit Cave(std::uint64_t seed)
-        {
-            world = std::make_shared<errt::World>(errt::CaveGenerator(errt::CaveOptions::paperCave(seed)).generate());
-            known = world->partiallyKnown(0.3);
-            start = *world->start();
-        }
-    };
-
-    errt::ExplorationProblem::Parameters testParameters(std::uint64_t seed)
-    {
-        errt::ExplorationProblem::Parameters p;
-        p.iter = 1000;
-        p.nGoal = 20;
-        p.nP = 20;
-        p.seed = seed;
-        return p;
-    }
+    using Cave = errt::test::PaperCave;
+    using errt::test::testParameters;
 
     /** The pieces ExplorationProblem builds (defaults: octree resolution, robot radius 0.4, default lidar). */
     struct CaveSetup
@@ -76,28 +57,25 @@ namespace
 
         CaveSetup(const Cave &cave, unsigned int horizon)
         {
-            errt::PlanningMap::Options o;
-            o.robotRadius = 0.4;
-            o.unknownIsObstacle = true;
-            map = std::make_shared<const errt::PlanningMap>(cave.known, cave.world->bounds(), o);
-            visibility =
-                std::make_shared<const errt::SensorVisibility>(map, std::make_shared<const errt::LidarModel>());
+            const errt::test::Scene scene = errt::test::makeScene(cave.known, cave.world->bounds());
+            map = scene.map;
+            visibility = scene.visibility;
+            si = scene.si;
             gain = std::make_shared<const errt::InformationGain>(visibility);
             errt::NmpcOptions n;
             n.horizon = horizon;
             solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);
-            auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-            ob::RealVectorBounds b(3);
-            for (unsigned int i = 0; i < 3; ++i)
-            {
-                b.setLow(i, cave.world->bounds().min[i]);
-                b.setHigh(i, cave.world->bounds().max[i]);
-            }
-            space->setBounds(b);
-            si = std::make_shared<ob::SpaceInformation>(space);
-            si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, map));
-            si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(si, map));
-            si->setup();
+        }
+
+        /** An ERRT planner of 1000 iterations and range 1.5 on @p pdef, set up. */
+        std::shared_ptr<errt::ERRT> planner(const ob::ProblemDefinitionPtr &pdef) const
+        {
+            auto p = std::make_shared<errt::ERRT>(si);
+            p->setIterations(1000);
+            p->setRange(1.5);
+            p->setProblemDefinition(pdef);
+            p->setup();
+            return p;
         }
 
         /** A problem from the cave's start toward 20 generated goals, with @p objective. */
@@ -187,11 +165,7 @@ TEST(ExplorationObjective, ERRTSelectsByTheObjectiveAsTheEvaluatorDoesAndReports
     auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 0.5);
     ompl::RNG::setSeed(21);
     const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
-    auto planner = std::make_shared<errt::ERRT>(setup.si);
-    planner->setIterations(1000);
-    planner->setRange(1.5);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
+    const auto planner = setup.planner(pdef);
     ASSERT_EQ(planner->ob::Planner::solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(planner->wasInterrupted());
     const int selected = planner->getSelected();
@@ -230,11 +204,7 @@ TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
     auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 0.01);
     ompl::RNG::setSeed(22);
     const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
-    auto planner = std::make_shared<errt::ERRT>(setup.si);
-    planner->setIterations(1000);
-    planner->setRange(1.5);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
+    const auto planner = setup.planner(pdef);
     const errt::ERRT *p = planner.get();
     // Fires when the tree is done: one candidate is improved and solved, no other.
     const ob::PlannerTerminationCondition ptc([p] { return p->numIterations() >= 1000; });

@@ -1,5 +1,7 @@
 // ExplorationEvaluator (paper cost, exact pruning) and ExplorationProblem (one exploration call) on the paper cave.
 
+#include "PlannerTestSetup.h"
+
 #include <errt/Exception.h>
 #include <errt/exploration/InformationGain.h>
 #include <errt/map/OctoMapValidityChecker.h>
@@ -37,30 +39,8 @@ namespace ob = ompl::base;
 
 namespace
 {
-    /** The paper cave of @p seed, 30 % explored from its start. */
-    struct Cave
-    {
-        std::shared_ptr<errt::World> world;
-        std::shared_ptr<const octomap::OcTree> known;
-        Eigen::Vector3d start;
-
-        explicit Cave(std::uint64_t seed)
-        {
-            world = std::make_shared<errt::World>(errt::CaveGenerator(errt::CaveOptions::paperCave(seed)).generate());
-            known = world->partiallyKnown(0.3);
-            start = *world->start();
-        }
-    };
-
-    errt::ExplorationProblem::Parameters testParameters(std::uint64_t seed)
-    {
-        errt::ExplorationProblem::Parameters p;
-        p.iter = 1000;
-        p.nGoal = 20;
-        p.nP = 20;
-        p.seed = seed;
-        return p;
-    }
+    using Cave = errt::test::PaperCave;
+    using errt::test::testParameters;
 
     std::vector<Eigen::Vector3d> positions(const errt::Candidate &c)
     {
@@ -81,11 +61,8 @@ namespace
 
         EvaluationSetup(const Cave &cave, unsigned int horizon)
         {
-            errt::PlanningMap::Options o;
-            o.robotRadius = 0.4;
-            auto map = std::make_shared<const errt::PlanningMap>(cave.known, cave.world->bounds(), o);
-            auto vis = std::make_shared<const errt::SensorVisibility>(map, std::make_shared<const errt::LidarModel>());
-            gain = std::make_shared<const errt::InformationGain>(vis);
+            gain = std::make_shared<const errt::InformationGain>(
+                errt::test::makeScene(cave.known, cave.world->bounds()).visibility);
             errt::NmpcOptions n;
             n.horizon = horizon;
             solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), n);

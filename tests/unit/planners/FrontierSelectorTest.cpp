@@ -1,5 +1,6 @@
 // errt::FrontierSelector (the frontier + RRT* baseline policy) on hand-built corridors and on the shipped paper cave.
 
+#include "PlannerTestSetup.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -28,40 +29,11 @@ namespace ob = ompl::base;
 using Eigen::Vector3d;
 using Eigen::Vector3i;
 using errt::test::fillBox;
+using errt::test::makeScene;
+using errt::test::Scene;
 
 namespace
 {
-    struct Scene
-    {
-        std::shared_ptr<const errt::PlanningMap> map;
-        std::shared_ptr<const errt::SensorVisibility> visibility;
-        ob::SpaceInformationPtr si;
-    };
-
-    Scene makeScene(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds)
-    {
-        Scene s;
-        errt::PlanningMap::Options o;
-        o.robotRadius = 0.4;
-        o.unknownIsObstacle = true;
-        s.map = std::make_shared<const errt::PlanningMap>(tree, bounds, o);
-        s.visibility =
-            std::make_shared<const errt::SensorVisibility>(s.map, std::make_shared<const errt::LidarModel>());
-        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-        ob::RealVectorBounds b(3);
-        for (unsigned int i = 0; i < 3; ++i)
-        {
-            b.setLow(i, bounds.min[i]);
-            b.setHigh(i, bounds.max[i]);
-        }
-        space->setBounds(b);
-        s.si = std::make_shared<ob::SpaceInformation>(space);
-        s.si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(s.si, s.map));
-        s.si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(s.si, s.map));
-        s.si->setup();
-        return s;
-    }
-
     /**
      * A 2 x 2 m corridor at 0.5 m: x in [-3, 0) unknown, [0, 20) known free, [20, 23) unknown, all inside an
      * occupied shell (walls at y, z = 0 and 2 m). With @p wall, a known wall at x in [4, 4.5) cuts the free part
@@ -256,14 +228,7 @@ TEST(FrontierSelector, StatusesAndMisuse)
 
 TEST(FrontierSelector, PlansOnThePartlyExploredPaperCave)
 {
-    auto tree = std::make_shared<octomap::OcTree>(std::string(ERRT_TEST_DATA_DIR) + "/cave1_known30.bt");
-    double x0, y0, z0, x1, y1, z1;
-    tree->getMetricMin(x0, y0, z0);
-    tree->getMetricMax(x1, y1, z1);
-    errt::Bounds bounds;
-    bounds.min = Vector3d(x0, y0, z0);
-    bounds.max = Vector3d(x1, y1, z1);
-    const Scene s = makeScene(tree, bounds);
+    const Scene s = errt::test::loadScene(std::string(ERRT_TEST_DATA_DIR) + "/cave1_known30.bt");
     const Vector3d start(10.5, 17.5, 1.5);
     errt::GoalGenerator::Options go;
     go.goalCount = 40;

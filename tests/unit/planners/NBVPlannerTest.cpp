@@ -1,5 +1,6 @@
 // errt::NBVPlanner (receding-horizon next-best-view baseline) on hand-built corridors and on the shipped paper cave.
 
+#include "PlannerTestSetup.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -32,41 +33,11 @@ namespace og = ompl::geometric;
 using Eigen::Vector3d;
 using Eigen::Vector3i;
 using errt::test::fillBox;
+using errt::test::makeScene;
+using errt::test::Scene;
 
 namespace
 {
-    /** A map snapshot, its visibility index and a SpaceInformation as errt::ExplorationProblem builds them. */
-    struct Scene
-    {
-        std::shared_ptr<const errt::PlanningMap> map;
-        std::shared_ptr<const errt::SensorVisibility> visibility;
-        ob::SpaceInformationPtr si;
-    };
-
-    Scene makeScene(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds)
-    {
-        Scene s;
-        errt::PlanningMap::Options o;
-        o.robotRadius = 0.4;
-        o.unknownIsObstacle = true;
-        s.map = std::make_shared<const errt::PlanningMap>(tree, bounds, o);
-        s.visibility =
-            std::make_shared<const errt::SensorVisibility>(s.map, std::make_shared<const errt::LidarModel>());
-        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-        ob::RealVectorBounds b(3);
-        for (unsigned int i = 0; i < 3; ++i)
-        {
-            b.setLow(i, bounds.min[i]);
-            b.setHigh(i, bounds.max[i]);
-        }
-        space->setBounds(b);
-        s.si = std::make_shared<ob::SpaceInformation>(space);
-        s.si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(s.si, s.map));
-        s.si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(s.si, s.map));
-        s.si->setup();
-        return s;
-    }
-
     /** Occupied shell around the voxel box [lo, hi) (one voxel thick). */
     void shell(octomap::OcTree &tree, const Vector3i &lo, const Vector3i &hi)
     {
@@ -402,15 +373,8 @@ TEST(NBVPlanner, SolveClearCyclesAndPlannerData)
 
 TEST(NBVPlanner, PlansOnThePartlyExploredPaperCave)
 {
-    auto tree = std::make_shared<octomap::OcTree>(std::string(ERRT_TEST_DATA_DIR) + "/cave1_known30.bt");
-    ASSERT_GT(tree->size(), 0u);
-    double x0, y0, z0, x1, y1, z1;
-    tree->getMetricMin(x0, y0, z0);
-    tree->getMetricMax(x1, y1, z1);
-    errt::Bounds bounds;
-    bounds.min = Vector3d(x0, y0, z0);
-    bounds.max = Vector3d(x1, y1, z1);
-    const Scene s = makeScene(tree, bounds);
+    const Scene s = errt::test::loadScene(std::string(ERRT_TEST_DATA_DIR) + "/cave1_known30.bt");
+    ASSERT_GT(s.tree->size(), 0u);
     const Vector3d start(10.5, 17.5, 1.5);
     auto pdef = problemFrom(s, start);
     auto planner = plannerFor(s, pdef, 1);
