@@ -10,6 +10,7 @@
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/FrontierSelector.h>
 #include <errt/planners/NBVPlanner.h>
+#include <errt/planners/SeededRRTstar.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
@@ -118,12 +119,21 @@ namespace
         std::shared_ptr<errt::ExplorationObjective> objective;
     };
 
+    /** A RealVectorStateSampler with its own seed (OMPL's samplers otherwise draw from the process-wide sequence). */
+    class SeededRealVectorSampler : public ob::RealVectorStateSampler
+    {
+    public:
+        SeededRealVectorSampler(const ob::StateSpace *space, std::uint_fast32_t seed)
+            : ob::RealVectorStateSampler(space)
+        {
+            rng_.setLocalSeed(seed);
+        }
+    };
+
     /**
      * Check the arguments, then build the snapshot at g_res, the space information over the bounds, the start, the
-     * sensor visibility, the goals and the information gain. ompl::RNG::setSeed(seed) is called once the space
-     * information exists (after the SimpleSetup, when @p withSimpleSetup: its path simplifier draws from OMPL's seed
-     * sequence) and before anything else that may draw from it, so planners constructed next draw the same samples
-     * for the same inputs.
+     * sensor visibility, the goals and the information gain. The space's state samplers are seeded with the call's
+     * seed (SeededRealVectorSampler), the planners with setLocalSeed(): no process-wide RNG state is touched.
      */
     Construction construct(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds,
                            const Eigen::VectorXd &state, const errt::ExplorationParameters &parameters,
@@ -152,15 +162,10 @@ namespace
         if (withSimpleSetup)
             c.simpleSetup = std::make_shared<og::SimpleSetup>(c.si);
 
-        // The seed governs every OMPL RNG created from here on (the planner's, its state samplers). OMPL 1.5.2 logs
-        // an error on every setSeed() after the first RNG of the process, yet restarts its seed sequence all the
-        // same: that message is silenced for this one call.
-        {
-            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
-            ompl::msg::setLogLevel(level);
-        }
+        // The call's own seed for the state samplers (no process-wide seeding: concurrent calls stay reproducible).
+        const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
+        c.space->setStateSamplerAllocator(
+            [seed](const ob::StateSpace *space) { return std::make_shared<SeededRealVectorSampler>(space, seed); });
 
         c.si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(c.si, c.map));
         c.si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(c.si, c.map));
@@ -335,6 +340,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
             options.range = parameters.range;
             options.goalRadius = parameters.goalRadius;
             options.interpolationSpacing = parameters.interpolationSpacing;
+            options.seed = parameters.seed;
             const FrontierSelector selector(visibility, options);
             const FrontierSelector::Result r = selector.plan(si, robot, goals.goals, ptc);
             result.status = r.plannerStatus;
@@ -368,6 +374,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
     if (parameters.planner == Planner::ERRT)
     {
         auto planner = std::make_shared<ERRT>(si);
+        planner->setLocalSeed(static_cast<std::uint_fast32_t>(parameters.seed));
         planner->setExplorationParameters(parameters);
         planner->setCandidateEvaluator([&evaluator](std::vector<Candidate> &candidates) {
             evaluator.evaluate(candidates);
@@ -391,7 +398,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
     }
     else
     {
-        auto planner = std::make_shared<og::RRTstar>(si);
+        auto planner = std::make_shared<SeededRRTstar>(si, static_cast<std::uint_fast32_t>(parameters.seed));
         planner->setRange(parameters.range);
         planner->setProblemDefinition(pdef);
         planner->setup();

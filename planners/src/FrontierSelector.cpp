@@ -6,6 +6,8 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <errt/planners/SeededRRTstar.h>
+
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
@@ -188,7 +190,12 @@ errt::FrontierSelector::Result errt::FrontierSelector::plan(const ob::SpaceInfor
         goalState->setState(goal);
         goalState->setThreshold(options_.goalRadius);
         pdef->setGoal(goalState);
-        auto planner = std::make_shared<og::RRTstar>(si);
+        std::shared_ptr<og::RRTstar> planner;
+        if (options_.seed == 0)
+            planner = std::make_shared<og::RRTstar>(si);
+        else
+            planner =
+                std::make_shared<SeededRRTstar>(si, static_cast<std::uint_fast32_t>(options_.seed + result.tries));
         planner->setRange(options_.range);
         planner->setProblemDefinition(pdef);
         planner->setup();

@@ -59,6 +59,7 @@ TEST(BuildSetup, SameProblemAsSolve)
     const auto plan = [&p](const errt::ExplorationProblem::Setup &su) {
         auto planner = std::make_shared<errt::ERRT>(su.simpleSetup->getSpaceInformation());
         planner->setExplorationParameters(p);
+        planner->setLocalSeed(static_cast<std::uint_fast32_t>(p.seed));  // the setup seeds only the state sampler
         const auto evaluator = su.evaluator;
         planner->setCandidateEvaluator([evaluator](std::vector<errt::Candidate> &c) { evaluator->evaluate(c); });
         planner->setProblemDefinition(su.simpleSetup->getProblemDefinition());

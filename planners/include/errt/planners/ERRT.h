@@ -89,6 +89,12 @@ namespace errt
 
         ~ERRT() override;
 
+        /**
+         * @brief Seed the planner's own random choices (goal bias) with @p seed instead of a seed drawn from OMPL's
+         * process-wide sequence; give the space a seeded state sampler too for a fully reproducible tree.
+         */
+        void setLocalSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
+
         using ompl::base::Planner::solve;
 
         /** @brief Grow the tree for at most `iterations` iterations or until @p ptc, then extract and select. */

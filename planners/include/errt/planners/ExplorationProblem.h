@@ -47,8 +47,10 @@ namespace errt
      * whose candidates are evaluated by an ExplorationEvaluator (K_d, K_nu, K_a, NMPC with Q_u and Q_du), and
      * runs it.
      *
-     * Determinism: solve() calls ompl::RNG::setSeed(seed) (process-wide) before building the planner, so the same
-     * inputs and seed give a bit-identical plan. The problem's objective is an errt::ExplorationObjective with the same
+     * Determinism: every random choice of a call flows from its seed and none from process-wide state: the space's
+     * state samplers are seeded with it, the planners through setLocalSeed() (ERRT, SeededRRTstar) or their own seed
+     * (NBVPlanner), the goals through GoalGenerator's seed. So the same inputs and seed give a bit-identical plan,
+     * also while other threads plan with other ExplorationProblem objects. The problem's objective is an errt::ExplorationObjective with the same
      * weights (the tree runs on K_d times the length; the reported solution carries the evaluator's total, which
      * equals the objective's path-level total). With Planner::RRTstar, OMPL's stock RRTstar grows a tree for the
      * same iterations on the same space, checker and MultiGoalRegion; its one solution path (interpolated at the
@@ -151,10 +153,9 @@ namespace errt
 
         /**
          * @brief Build, without solving, what solve() builds for the same arguments: space, snapshot, checker, motion
-         * validator, sensor, goals (the same goals as solve()), objective and evaluator; it calls
-         * ompl::RNG::setSeed(seed), so planners constructed after it draw the same samples for the same inputs (not
-         * the very samples of solve()'s planner: the SimpleSetup's path simplifier also draws from OMPL's seed
-         * sequence). The evaluator and objective share this problem's NMPC solver: use one Setup at a time.
+         * validator, sensor, goals (the same goals as solve()), objective and evaluator; the space's state sampler is
+         * seeded with the seed, so a planner given the same local seed (e.g. ERRT::setLocalSeed(seed)) draws the same
+         * samples for the same inputs. The evaluator and objective share this problem's NMPC solver: use one Setup at a time.
          * @throws errt::Exception as solve() does.
          */
         Setup buildSetup(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,9 @@ namespace errt
             double goalRadius{0.5};
             /** Spacing of the returned path points [m] (finite, > 0). */
             double interpolationSpacing{0.75};
+            /** Seed of RRT*'s own random choices (0: a seed from OMPL's process-wide sequence). Its samples come from
+             *  the space's state sampler: seed that too for reproducible paths (ExplorationProblem does). */
+            std::uint64_t seed{0};
 
             /** @brief Empty when valid, else a message naming the first bad option and its bound. */
             std::string validate() const;
