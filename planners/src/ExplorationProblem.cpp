@@ -376,13 +376,11 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         auto planner = std::make_shared<ERRT>(si);
         planner->setLocalSeed(static_cast<std::uint_fast32_t>(parameters.seed));
         planner->setExplorationParameters(parameters);
-        planner->setCandidateEvaluator([&evaluator](std::vector<Candidate> &candidates) {
-            evaluator.evaluate(candidates);
-            const auto &evaluations = evaluator.getEvaluations();
-            for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
-                if (candidates[i].reached && candidates[i].path)
-                    candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
-        });
+        // The evaluator checks the termination condition between its NMPC rounds (and fills the candidates' gains).
+        planner->setTerminableEvaluator(
+            [&evaluator](std::vector<Candidate> &candidates, const ob::PlannerTerminationCondition &condition) {
+                evaluator.evaluate(candidates, condition);
+            });
         planner->setProblemDefinition(pdef);
         planner->setup();
         result.status = planner->solve(ptc);
@@ -427,7 +425,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
             }
         }
         result.times.improve = secondsSince(stage);
-        evaluator.evaluate(result.candidates);
+        evaluator.evaluate(result.candidates, ptc);
         result.selected = evaluator.getSelected();
         for (std::size_t i = 0; i < result.candidates.size(); ++i)
             if (result.candidates[i].reached)

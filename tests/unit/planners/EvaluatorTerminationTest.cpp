@@ -67,3 +67,27 @@ TEST(ExplorationEvaluator, StopsSolvingOnceTheTerminationConditionFires)
     EXPECT_EQ(evaluator.getEvaluations()[static_cast<std::size_t>(evaluator.getSelected())].state,
               errt::ExplorationEvaluator::State::Solved);
 }
+
+TEST(ExplorationProblem, HonoursTheTerminationConditionInTheTreeAndInTheNmpcStage)
+{
+    const errt::World world = errt::CaveGenerator(errt::CaveOptions::paperCave(1)).generate();
+    const std::shared_ptr<const octomap::OcTree> known = world.partiallyKnown(0.3);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(*world.start());
+    errt::ExplorationProblem problem;
+
+    // Tree: ten million iterations would take minutes; a 0.05 s budget ends the tree and still yields a plan.
+    errt::ExplorationProblem::Parameters p;
+    p.iter = 10000000;
+    const auto t = problem.solve(known, world.bounds(), x0, p, ob::timedPlannerTerminationCondition(0.05));
+    EXPECT_EQ(t.outcome, errt::ExplorationProblem::Outcome::Selected) << t.message;
+    EXPECT_LT(t.times.total, 5.0);  // generous: ignoring the condition takes minutes
+
+    // NMPC stage: without pruning every candidate with gain is solved; an expired condition stops after a round.
+    p.iter = 1500;
+    p.pruning = false;
+    const auto full = problem.solve(known, world.bounds(), x0, p);
+    const auto cut = problem.solve(known, world.bounds(), x0, p, ob::PlannerTerminationCondition([] { return true; }));
+    ASSERT_EQ(full.outcome, errt::ExplorationProblem::Outcome::Selected) << full.message;
+    EXPECT_GT(full.nmpcSolves, 4u);
+    EXPECT_LT(cut.nmpcSolves, full.nmpcSolves);
+}
