@@ -6,6 +6,7 @@
 #   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
 #   ./dev.sh results    regenerate the figures and tables of docs/results.md (about 10 minutes)
 #   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
+#   ./dev.sh fuzz [S]   install clang if missing, build the libFuzzer targets in build-fuzz/, run each S s (30)
 #   ./dev.sh deps       only install the Debian packages the project needs
 #
 # Environment: BUILD_DIR (default build), JOBS (default: number of cores), ERRT_WERROR=1 for -Werror.
@@ -20,14 +21,17 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib ompl-demos doxygen
 )
+# Only for `./dev.sh fuzz`: clang and its sanitizer / libFuzzer runtimes (a recommendation of clang, so named here).
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 
 log() { printf '[dev.sh] %s\n' "$*"; }
 
-install_deps() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
+install_deps() {  # install_deps [packages...] (default: PACKAGES)
+  local missing=() wanted=("$@")
+  [ ${#wanted[@]} -eq 0 ] && wanted=("${PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -103,11 +107,18 @@ case "$cmd" in
     mkdir -p "$BUILD_DIR"
     configure_and_build "$BUILD_DIR" -DERRT_SANITIZE=ON -DERRT_BUILD_BENCHMARKS=OFF -DERRT_BUILD_EXAMPLES=OFF \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo
-    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    # assimp 5.2 leaks its partly built scene on malformed meshes (tests/fuzz/lsan.supp); ERRT's own leaks still fail.
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
       ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
     ;;
+  fuzz)
+    # tests/fuzz/run_fuzzers.sh: clang build of the library and the four fuzz targets, each run on its seed corpus.
+    install_deps
+    install_deps "${FUZZ_PACKAGES[@]}"
+    BUILD_DIR=build-fuzz JOBS="$JOBS" CXX=clang++ tests/fuzz/run_fuzzers.sh "${1:-30}"
+    ;;
   *)
-    sed -n '2,10p' "$0"
+    sed -n '2,11p' "$0"
     exit 2
     ;;
 esac

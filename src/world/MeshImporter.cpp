@@ -13,9 +13,11 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -533,6 +535,28 @@ errt::World errt::MeshImporter::import(const std::string &path, const Options &o
         throw Exception(where + " is not a regular file");
     if (std::filesystem::file_size(path, ec) == 0 && !ec)
         throw Exception(where + " is empty (0 bytes), not a mesh file");
+
+    // assimp 5.2's PLY reader reads past the end of, or loops forever on, a header without its `end_header` line
+    // (cut short or misspelt; found by tests/fuzz/fuzz_mesh_import): such a file is rejected before it gets there.
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".ply")
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::string head(1 << 20, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(in.gcount()));
+        std::istringstream lines(head);
+        std::string line;
+        bool ends = false;
+        while (!ends && std::getline(lines, line))
+        {
+            const auto first = line.find_first_not_of(" \t\r"), last = line.find_last_not_of(" \t\r");
+            ends = first != std::string::npos && line.compare(first, last + 1 - first, "end_header") == 0;
+        }
+        if (!ends)
+            throw Exception(where + " cannot be read as a mesh: its PLY header has no 'end_header' line");
+    }
 
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);  // keep the file's axes

@@ -509,6 +509,18 @@ TEST(MeshImporter, FileErrors)
     errt::test::writeBytes(dir.file("garbage.ply"), "ply\nformat nonsense\n\x01\x02\x03");
     expectError([&] { MeshImporter::import(dir.file("garbage.ply"), at(1.0)); },
                 {"garbage.ply", "cannot be read as a mesh"});
+    // PLY headers without an `end_header` line (assimp 5.2 read past the end or looped forever: fuzz_mesh_import).
+    errt::test::writeBytes(dir.file("cut.ply"),
+                           "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
+                           "property float y\nproperty float z\nele}ent face\x17");
+    expectError([&] { MeshImporter::import(dir.file("cut.ply"), at(1.0)); }, {"cut.ply", "no 'end_header' line"});
+    errt::test::writeBytes(dir.file("cut2.ply"), "ply\nformat ascii 1.0\nelement vertex 8\nelement face");
+    expectError([&] { MeshImporter::import(dir.file("cut2.ply"), at(1.0)); }, {"cut2.ply", "no 'end_header' line"});
+    errt::test::writeBytes(dir.file("misspelt.ply"),
+                           "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                           "deend_header\n0\n");
+    expectError([&] { MeshImporter::import(dir.file("misspelt.ply"), at(1.0)); },
+                {"misspelt.ply", "no 'end_header' line"});
     errt::test::writeBytes(dir.file("mesh.xyz123"), "hello\n");
     expectError([&] { MeshImporter::import(dir.file("mesh.xyz123"), at(1.0)); }, {"mesh.xyz123"});
     // No triangles: a file of vertices and a line, and an empty triangle list.
