@@ -44,7 +44,10 @@ target_compile_options(errt_build_options INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${ERRT_WARNINGS_AS_ERRORS}>:-Werror>)
 if(ERRT_SANITIZE)
   target_compile_options(errt_build_options INTERFACE -fsanitize=address,undefined
-    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++ (std::regex, std::function) once the
+    # sanitizers instrument the code.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(errt_build_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(ERRT_BUILD_FUZZERS)
