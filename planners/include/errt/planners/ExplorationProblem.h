@@ -50,11 +50,11 @@ namespace errt
      * Determinism: every random choice of a call flows from its seed and none from process-wide state: the space's
      * state samplers are seeded with it, the planners through setLocalSeed() (ERRT, SeededRRTstar) or their own seed
      * (NBVPlanner), the goals through GoalGenerator's seed. So the same inputs and seed give a bit-identical plan,
-     * also while other threads plan with other ExplorationProblem objects. The problem's objective is an errt::ExplorationObjective with the same
-     * weights (the tree runs on K_d times the length; the reported solution carries the evaluator's total, which
-     * equals the objective's path-level total). With Planner::RRTstar, OMPL's stock RRTstar grows a tree for the
-     * same iterations on the same space, checker and MultiGoalRegion; its one solution path (interpolated at the
-     * same spacing) is the only reached candidate and is evaluated the same way.
+     * also while other threads plan with other ExplorationProblem objects. The problem's objective is an
+     * errt::ExplorationObjective with the same weights (the tree runs on K_d times the length; the reported solution
+     * carries the evaluator's total, which equals the objective's path-level total). With Planner::RRTstar, OMPL's
+     * stock RRTstar grows a tree for the same iterations on the same space, checker and MultiGoalRegion; its one
+     * solution path (interpolated at the same spacing) is the only reached candidate and is evaluated the same way.
      *
      * The NMPC solver is kept between calls (one Ipopt application); not thread-safe.
      */
@@ -155,7 +155,8 @@ namespace errt
          * @brief Build, without solving, what solve() builds for the same arguments: space, snapshot, checker, motion
          * validator, sensor, goals (the same goals as solve()), objective and evaluator; the space's state sampler is
          * seeded with the seed, so a planner given the same local seed (e.g. ERRT::setLocalSeed(seed)) draws the same
-         * samples for the same inputs. The evaluator and objective share this problem's NMPC solver: use one Setup at a time.
+         * samples for the same inputs. The evaluator and objective share this problem's NMPC solver: use one Setup at a
+         * time.
          * @throws errt::Exception as solve() does.
          */
         Setup buildSetup(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
