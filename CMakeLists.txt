@@ -50,6 +50,12 @@ if(ERRT_SANITIZE)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(errt_build_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(ERRT_SANITIZE OR ERRT_BUILD_FUZZERS)
+  # Under ASan, Eigen switches to its own offset allocator, while OMPL (built without ASan) frees Eigen matrices
+  # with plain free(): the inline Eigen code of one side meets the other's in the same object (a "bad-free" in
+  # ~RealVectorRandomLinearProjectionEvaluator). glibc's malloc is 16-byte aligned on x86-64, so tell Eigen so.
+  target_compile_definitions(errt_build_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(ERRT_BUILD_FUZZERS)
   # Coverage instrumentation for libFuzzer everywhere; the fuzz targets add -fsanitize=fuzzer (tests/fuzz).
   target_compile_options(errt_build_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
