@@ -112,6 +112,19 @@ namespace
     }
 
     // Collect the triangles of an assimp scene (node transforms applied), counting what is not a triangle.
+    /// Throws when a mesh of the scene has a face with no vertex indices (which assimp's triangulation aborts on).
+    void rejectEmptyFaces(const aiScene &scene, const std::string &where)
+    {
+        for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+        {
+            const aiMesh *mesh = scene.mMeshes[m];
+            for (unsigned f = 0; mesh && f < mesh->mNumFaces; ++f)
+                if (mesh->mFaces[f].mNumIndices == 0)
+                    throw errt::Exception(where + " cannot be read as a mesh: face " + std::to_string(f) + " of mesh " +
+                                          std::to_string(m) + " has no vertex indices");
+        }
+    }
+
     std::vector<errt::MeshImporter::Triangle> sceneTriangles(const aiScene &scene, errt::MeshImporter::Report &report)
     {
         std::vector<errt::MeshImporter::Triangle> out;
@@ -560,17 +573,24 @@ errt::World errt::MeshImporter::import(const std::string &path, const Options &o
 
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);  // keep the file's axes
-    const aiScene *scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
-    if (!scene)
-    {
+    const auto readError = [&] {
         std::string message = importer.GetErrorString();
         std::replace_if(
             message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
         while (!message.empty() && message.back() == ' ')
             message.pop_back();
-        throw Exception(where + " cannot be read as a mesh: " + (message.empty() ? "unknown error" : message));
-    }
+        return Exception(where + " cannot be read as a mesh: " + (message.empty() ? "unknown error" : message));
+    };
+    // Read and validate first, triangulate after: assimp 5.2 aborts the process in its triangulation step on a face
+    // with no vertex indices (a PLY face list of length 0, or one its reader could not parse; fuzz_mesh_import),
+    // and its validation step does not catch them, so they are rejected here in between.
+    const aiScene *scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+    if (!scene)
+        throw readError();
+    rejectEmptyFaces(*scene, where);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+    if (!scene)
+        throw readError();
 
     Report local;
     Report &report = reportOut ? *reportOut : local;

@@ -5,7 +5,8 @@
 #
 #   tests/fuzz/run_fuzzers.sh [SECONDS] [TARGET...]   (default: 30 s each, every target)
 #
-# Environment: BUILD_DIR (default build-fuzz), JOBS (build parallelism, default: number of cores), CXX (clang++).
+# Environment: BUILD_DIR (default build-fuzz), JOBS (build parallelism, default: number of cores), CXX (clang++),
+# FUZZ_SEED (libFuzzer's -seed; default 0: a new random seed each run; CI fixes it so that a run can be repeated).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -16,6 +17,7 @@ TARGETS=("$@")
 BUILD_DIR=${BUILD_DIR:-build-fuzz}
 JOBS=${JOBS:-$(nproc)}
 CXX=${CXX:-clang++}
+FUZZ_SEED=${FUZZ_SEED:-0}
 case "$CXX" in *clang*) ;; *) CXX=clang++ ;; esac
 
 log() { printf '[run_fuzzers] %s\n' "$*"; }
@@ -46,7 +48,7 @@ for t in "${TARGETS[@]}"; do
   # One process in the foreground (no -jobs): its exit status is the verdict.
   if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
-    "$BUILD_DIR/tests/fuzz/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$SECONDS_EACH" -timeout=30 \
+    "$BUILD_DIR/tests/fuzz/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$SECONDS_EACH" -seed="$FUZZ_SEED" -timeout=30 \
     -rss_limit_mb=2048 -max_len="$(max_len "$t")" -artifact_prefix="$artifacts" -print_final_stats=1 \
     >"$BUILD_DIR/$t.log" 2>&1; then
     grep -E '^stat::number_of_executed_units|^#[0-9]+ *DONE' "$BUILD_DIR/$t.log" | tail -2 || true

@@ -521,6 +521,16 @@ TEST(MeshImporter, FileErrors)
                            "deend_header\n0\n");
     expectError([&] { MeshImporter::import(dir.file("misspelt.ply"), at(1.0)); },
                 {"misspelt.ply", "no 'end_header' line"});
+    // Faces without vertex indices, from a zero-length face list or from a file the PLY reader half parsed (a
+    // mangled property type, found by fuzz_mesh_import): assimp 5.2's triangulation aborted the process on them.
+    expectError([&] { MeshImporter::import(kMeshDir + "/empty_faces.ply", at(1.0)); },
+                {"empty_faces.ply", "face 0 of mesh 0 has no vertex indices"});
+    errt::test::writeBytes(dir.file("zero_list.ply"),
+                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+    expectError([&] { MeshImporter::import(dir.file("zero_list.ply"), at(1.0)); },
+                {"zero_list.ply", "has no vertex indices"});
     errt::test::writeBytes(dir.file("mesh.xyz123"), "hello\n");
     expectError([&] { MeshImporter::import(dir.file("mesh.xyz123"), at(1.0)); }, {"mesh.xyz123"});
     // No triangles: a file of vertices and a line, and an empty triangle list.
