@@ -16,7 +16,7 @@
 #include "BenchPlanning.h"
 
 #include "CliError.h"
-#include "PlannerConfig.h"
+#include "PlannerOptions.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -67,15 +67,9 @@ namespace
         std::vector<std::string> planners{kPlanners};
         std::string out{"bench-planning"};
         std::string index;
-        std::string config;
-        std::size_t goals{40};
-        unsigned int iterations{1500};
-        std::uint64_t seed{1};
+        errt::cli::PlannerOptions plannerOptions;  // --config, --goals, --iterations, --seed
         bool noDatabase{false};
         bool quiet{false};
-        const CLI::Option *goalsOption{nullptr};
-        const CLI::Option *iterationsOption{nullptr};
-        const CLI::Option *seedOption{nullptr};
     };
 
     /** One entry of the snapshot index. */
@@ -303,9 +297,7 @@ namespace
                                "--planners: unknown planner '" + p + "'; known: errt, rrtstar, nbvp, errt_nonmpc");
         errt::cli::require(!args.planners.empty(), "--planners: the list is empty");
 
-        errt::ExplorationProblem::Parameters parameters =
-            errt::cli::plannerParametersFromOptions(args.config, *args.goalsOption, args.goals, *args.iterationsOption,
-                                                    args.iterations, *args.seedOption, args.seed);
+        errt::ExplorationProblem::Parameters parameters = args.plannerOptions.parameters();
         parameters.planner = errt::ExplorationPlanner::ERRT;
         const std::string invalid = parameters.validate();
         errt::cli::require(invalid.empty(), invalid);
@@ -502,18 +494,8 @@ void errt::cli::registerBenchPlanningCommand(CLI::App &bench)
         ->capture_default_str();
     cmd->add_option("--out", args->out, "Output directory (the .log files and planning.db)")->capture_default_str();
     cmd->add_option("--index", args->index, "Snapshot index (default: the shipped benchmarks/data/snapshots.yaml)");
-    cmd->add_option("--config", args->config,
-                    "Planner parameters: a YAML file (Table I keys) or a preset: greedy, conservative; the options "
-                    "below override it");
-    args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
-                            ->capture_default_str()
-                            ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
-    args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations of ERRT and RRT*")
-                                 ->capture_default_str()
-                                 ->check(CLI::Range(1u, 100000000u));
-    args->seedOption = cmd->add_option("--seed", args->seed, "Seed of the goals and of the planners' RNGs (>= 1)")
-                           ->capture_default_str()
-                           ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
+    args->plannerOptions.add(*cmd, "iter: tree iterations of ERRT and RRT*",
+                             "Seed of the goals and of the planners' RNGs (>= 1)");
     cmd->add_flag("--no-database", args->noDatabase, "Do not run ompl_benchmark_statistics");
     cmd->add_flag("--quiet", args->quiet, "No progress bar");
     cmd->callback([args] { run(*args); });

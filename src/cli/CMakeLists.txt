@@ -11,6 +11,7 @@ add_executable(errt_cli
   NmpcConfig.cpp
   PlanCommand.cpp
   PlannerConfig.cpp
+  PlannerOptions.cpp
   YamlFields.cpp
   WorldSource.cpp
   MissionConfig.cpp

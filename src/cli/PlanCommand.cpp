@@ -2,7 +2,7 @@
 
 #include "CliError.h"
 #include "Commands.h"
-#include "PlannerConfig.h"
+#include "PlannerOptions.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -27,17 +27,10 @@ namespace
         std::string map;
         std::vector<double> start;
         std::vector<double> bounds;
-        std::size_t goals{40};
-        unsigned int iterations{1500};
-        std::uint64_t seed{1};
+        errt::cli::PlannerOptions plannerOptions;  // --config, --goals, --iterations, --seed
         std::string planner{"errt"};
-        std::string config;
         bool json{false};
-        // The options given on the command line override the configuration file.
-        const CLI::Option *goalsOption{nullptr};
-        const CLI::Option *iterationsOption{nullptr};
-        const CLI::Option *seedOption{nullptr};
-        const CLI::Option *plannerOption{nullptr};
+        const CLI::Option *plannerOption{nullptr};  // given, it overrides the configuration file's planner
     };
 
     nlohmann::json number(double v)
@@ -92,10 +85,8 @@ namespace
             throw errt::cli::CliError(out.str());
         }
 
-        errt::ExplorationProblem::Parameters p =
-            errt::cli::plannerParametersFromOptions(args.config, *args.goalsOption, args.goals, *args.iterationsOption,
-                                                    args.iterations, *args.seedOption, args.seed);
-        if (args.config.empty() || args.plannerOption->count() > 0)
+        errt::ExplorationProblem::Parameters p = args.plannerOptions.parameters();
+        if (args.plannerOptions.config().empty() || args.plannerOption->count() > 0)
             errt::plannerFromString(args.planner, p.planner);  // checked by the option
         const std::string invalid = p.validate();
         errt::cli::require(invalid.empty(), invalid);
@@ -121,7 +112,8 @@ namespace
         j["status"] = errt::toString(r.outcome);
         j["message"] = r.message;
         j["planner"] = errt::toString(p.planner);
-        j["config"] = args.config.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.config);
+        const std::string &config = args.plannerOptions.config();
+        j["config"] = config.empty() ? nlohmann::json(nullptr) : nlohmann::json(config);
         j["parameters"] = {
             {"n_goal", p.nGoal},  {"r_s", p.rS},          {"theta_s_deg", p.thetaS * 180.0 / 3.14159265358979323846},
             {"K_d", p.kD},        {"K_nu", p.kNu},        {"K_a", p.kA},
@@ -172,18 +164,7 @@ void errt::cli::registerPlanCommand(CLI::App &app)
     cmd->add_option("--map", args->map, "Known map: OctoMap .bt or .ot (absent voxels are unknown)")->required();
     cmd->add_option("--start", args->start, "Robot position X Y Z (at rest)")->expected(3)->required();
     cmd->add_option("--bounds", args->bounds, "XMIN YMIN ZMIN XMAX YMAX ZMAX (default: the map's extent)")->expected(6);
-    cmd->add_option("--config", args->config,
-                    "Planner parameters: a YAML file (Table I keys) or a preset: greedy, conservative; the options "
-                    "below override it");
-    args->goalsOption = cmd->add_option("--goals", args->goals, "n_goal: candidate goals")
-                            ->capture_default_str()
-                            ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
-    args->iterationsOption = cmd->add_option("--iterations", args->iterations, "iter: tree iterations")
-                                 ->capture_default_str()
-                                 ->check(CLI::Range(1u, 100000000u));
-    args->seedOption = cmd->add_option("--seed", args->seed, "Random seed (>= 1)")
-                           ->capture_default_str()
-                           ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
+    args->plannerOptions.add(*cmd, "iter: tree iterations", "Random seed (>= 1)");
     args->plannerOption =
         cmd->add_option("--planner", args->planner,
                         "errt, rrtstar (OMPL's RRT* toward the same goals), nbvp (next-best view: its first edge) or "

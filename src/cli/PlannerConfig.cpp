@@ -145,28 +145,3 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
     }
     return parsePlannerConfig(node, source, parameters, sections);
 }
-
-errt::ExplorationProblem::Parameters errt::cli::plannerParametersFromOptions(
-    const std::string &config, const CLI::Option &goalsOption, std::size_t goals, const CLI::Option &iterationsOption,
-    unsigned int iterations, const CLI::Option &seedOption, std::uint64_t seed)
-{
-    ExplorationProblem::Parameters p;
-    if (!config.empty())
-    {
-        try
-        {
-            loadPlannerConfig(config, p);
-        }
-        catch (const CliError &e)
-        {
-            throw CliError(std::string("--config: ") + e.what());
-        }
-    }
-    if (config.empty() || goalsOption.count() > 0)
-        p.nGoal = goals;
-    if (config.empty() || iterationsOption.count() > 0)
-        p.iter = iterations;
-    if (config.empty() || seedOption.count() > 0)
-        p.seed = seed;
-    return p;
-}

@@ -4,16 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstddef>
-#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
-
-namespace CLI
-{
-    class Option;
-}
 
 namespace errt::cli
 {
@@ -47,16 +40,4 @@ namespace errt::cli
     std::map<std::string, YAML::Node> loadPlannerConfig(const std::string &nameOrFile,
                                                         ExplorationProblem::Parameters &parameters,
                                                         const std::vector<std::string> &sections = {});
-
-    /**
-     * @brief A command's planner parameters: its --config @p config (loadPlannerConfig(); errors prefixed
-     * "--config: "), then --goals (n_goal), --iterations (iter) and --seed, each where its option was given, or always
-     * without --config (so the option's default holds). Not validated.
-     * @throws CliError
-     */
-    ExplorationProblem::Parameters plannerParametersFromOptions(const std::string &config,
-                                                                const CLI::Option &goalsOption, std::size_t goals,
-                                                                const CLI::Option &iterationsOption,
-                                                                unsigned int iterations, const CLI::Option &seedOption,
-                                                                std::uint64_t seed);
 }  // namespace errt::cli
