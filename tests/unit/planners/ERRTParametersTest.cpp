@@ -1,5 +1,7 @@
 // ERRT's declared parameters: every Table I and practical parameter, ranges equal to the validation bounds.
 
+#include "OmplLogCapture.h"
+
 #include <errt/Exception.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationParameters.h>
@@ -30,24 +32,6 @@ namespace
         si->setup();
         return si;
     }
-
-    /** Collects OMPL's warnings while alive. */
-    class Capture : public ompl::msg::OutputHandler
-    {
-    public:
-        Capture() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
-        ~Capture() override { ompl::msg::useOutputHandler(previous_); }
-        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
-        {
-            if (level >= ompl::msg::LOG_WARN)
-                text_ += text + "\n";
-        }
-        const std::string &text() const { return text_; }
-
-    private:
-        ompl::msg::OutputHandler *previous_;
-        std::string text_;
-    };
 
     const std::vector<std::string> kTableI{"n_goal", "r_s", "theta_s", "l_s",  "K_d",
                                            "K_nu",   "Q_u", "Q_du",    "iter", "g_res"};
@@ -117,7 +101,7 @@ TEST(ERRTParameters, DeclaredRangesAreExactlyTheAcceptedIntervals)
 TEST(ERRTParameters, OutOfRangeIsRejectedWithAMessageNamingTheParameter)
 {
     errt::ERRT planner(space3());
-    Capture capture;
+    errt::test::OmplLogCapture capture;
     EXPECT_FALSE(planner.params().setParam("K_d", "-1"));
     EXPECT_NE(capture.text().find("parameter 'K_d' is -1; it must be in [0, 1e+06]"), std::string::npos)
         << capture.text();

@@ -1,6 +1,7 @@
 // Bad input to the library's entry points that no area test covers (docs/robustness.md, "Inputs"): every case
 // either throws errt::Exception naming the input or returns a status, and none crashes.
 
+#include "OmplLogCapture.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -67,24 +68,6 @@ namespace
         ADD_FAILURE() << "no errt::Exception";
         return "";
     }
-
-    /** Collects OMPL warnings and errors. */
-    class Capture : public ompl::msg::OutputHandler
-    {
-    public:
-        Capture() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
-        ~Capture() override { ompl::msg::useOutputHandler(previous_); }
-        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
-        {
-            if (level >= ompl::msg::LOG_WARN)
-                text_ += text + "\n";
-        }
-        const std::string &text() const { return text_; }
-
-    private:
-        ompl::msg::OutputHandler *previous_;
-        std::string text_;
-    };
 
     bool contains(const std::string &text, const std::string &part)
     {
@@ -215,7 +198,7 @@ TEST(Robustness, SetParamOutOfRangeIsFalseWithAWarningAndNonNumbersThrow)
         {"Q_du", "1 -1 1"}};
     for (const auto &[name, value] : outOfRange)
     {
-        Capture capture;
+        errt::test::OmplLogCapture capture;
         EXPECT_FALSE(planner.params().setParam(name, value)) << name << " = " << value;
         EXPECT_TRUE(contains(capture.text(), "'" + name + "'")) << name << " = " << value << ": " << capture.text();
     }
@@ -235,7 +218,7 @@ TEST(Robustness, SetParamOutOfRangeIsFalseWithAWarningAndNonNumbersThrow)
     EXPECT_EQ(after.iter, before.iter);
     EXPECT_EQ(after.localBoxHalfExtent, before.localBoxHalfExtent);
     // An unknown name is OMPL's: false and a warning.
-    Capture capture;
+    errt::test::OmplLogCapture capture;
     EXPECT_FALSE(planner.params().setParam("K_dd", "1"));
     EXPECT_TRUE(contains(capture.text(), "K_dd")) << capture.text();
 }
