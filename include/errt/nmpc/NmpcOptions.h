@@ -96,8 +96,8 @@ namespace errt
         Hessian hessian{Hessian::Exact};
         /** @brief Start of a solve without a supplied guess. */
         InitialGuess initialGuess{InitialGuess::Reference};
-        /** @brief Ipopt `mu_init` of a solve from the default start (> 0). */
-        double initialBarrier{1e-4};
+        /** @brief Ipopt `mu_init` of a solve from the default start (> 0; docs/nmpc.md gives the measurement). */
+        double initialBarrier{1e-7};
         /** @brief Ipopt `mu_init` of a warm-started solve (> 0). */
         double warmStartBarrier{1e-6};
         /**
