@@ -34,6 +34,7 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
          [&](const YAML::Node &n) {
              o.maxInFlightTurn = yamlNumber(s, "max_in_flight_turn", n) * 3.14159265358979323846 / 180.0;
          }},
+        {"max_in_flight_lateral_speed", number("max_in_flight_lateral_speed", o.maxInFlightLateralSpeed)},
         {"max_failed_plans",
          [&](const YAML::Node &n) {
              o.maxFailedPlans = static_cast<unsigned int>(

@@ -195,11 +195,18 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         summary.stageSelect += result.times.select;
 
         bool selected = false;
-        // In flight, a path that starts by turning sharply away from the current velocity is not taken: the
-        // vehicle's momentum would carry it off the new path (towards walls the planner kept only
-        // robot_radius - body_radius away). The current path is kept; the next plan comes at its end.
-        const bool sharpTurn = inFlight && result.outcome == ExplorationProblem::Outcome::Selected &&
-                               initialTurn(result.path, vehicle.trueState().segment<3>(3)) > options_.maxInFlightTurn;
+        // In flight, a path that starts by turning sharply away from the current velocity, or that leaves the
+        // vehicle a large velocity across its first direction, is not taken: the vehicle's momentum would carry it
+        // off the new path (towards walls the planner kept only robot_radius - body_radius away). The current path
+        // is kept; the next plan comes at its end.
+        bool sharpTurn = false;
+        if (inFlight && result.outcome == ExplorationProblem::Outcome::Selected)
+        {
+            const Eigen::Vector3d velocity = vehicle.trueState().segment<3>(3);
+            const double turn = initialTurn(result.path, velocity);
+            const double lateral = velocity.norm() * std::sin(std::min(turn, 0.5 * 3.14159265358979323846));
+            sharpTurn = turn > options_.maxInFlightTurn || lateral > options_.maxInFlightLateralSpeed;
+        }
         record.rejectedTurn = sharpTurn;
         if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2 && !sharpTurn)
         {

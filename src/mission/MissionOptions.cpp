@@ -46,6 +46,8 @@ std::string errt::MissionOptions::validate() const
         return bad("replan_distance", replanDistance, "finite and >= 0");
     if (!(maxInFlightTurn >= 0.0 && maxInFlightTurn <= 3.14159265358979323846))
         return bad("max_in_flight_turn", maxInFlightTurn, "in [0, pi] radians");
+    if (!(isFiniteValue(maxInFlightLateralSpeed) && maxInFlightLateralSpeed > 0.0))
+        return bad("max_in_flight_lateral_speed", maxInFlightLateralSpeed, "finite and > 0");
     if (!(isFiniteValue(controlPeriod) && controlPeriod > 0.0))
         return bad("control_period", controlPeriod, "finite and > 0");
     if (!(isFiniteValue(sensorPeriod) && sensorPeriod > 0.0))

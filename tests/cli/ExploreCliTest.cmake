@@ -84,6 +84,10 @@ elseif(CASE STREQUAL "unknown_mission_key")
   file(WRITE "${WORK}/t.yaml" "iter: 300\nmission:\n  sped: 1.0\n")
   run(".*t.yaml:3: key 'mission.sped' is unknown \\(did you mean 'speed'\\?\\)" explore --world "${WORLD}"
       --tuning "${WORK}/t.yaml" --out "${WORK}/x")
+elseif(CASE STREQUAL "bad_lateral_speed")
+  file(WRITE "${WORK}/t.yaml" "iter: 300\nmission:\n  max_in_flight_lateral_speed: -1\n")
+  run(".*max_in_flight_lateral_speed.*finite and > 0" explore --world "${WORLD}" --tuning "${WORK}/t.yaml"
+      --out "${WORK}/x")
 elseif(CASE STREQUAL "bad_tuning")
   run(".*no_such_tuning" explore --world "${WORLD}" --tuning no_such_tuning --out "${WORK}/x")
 else()

@@ -37,6 +37,12 @@ namespace errt
          * end, with the vehicle slowing down.
          */
         double maxInFlightTurn{60.0 * 3.14159265358979323846 / 180.0};
+        /**
+         * @brief Nor is one that asks the vehicle to lose more than this much velocity across the path's first
+         * direction [m/s] (> 0): |v| sin(turn), with the turn capped at 90 degrees. The follower has to damp that
+         * velocity out, and the vehicle drifts off the new path meanwhile (about 0.3 s of it at the default gains).
+         */
+        double maxInFlightLateralSpeed{0.8};
         /** @brief Controller period [s] (> 0). */
         double controlPeriod{0.05};
         /** @brief Sensor scan period [s] (> 0). */

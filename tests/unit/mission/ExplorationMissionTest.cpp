@@ -182,6 +182,39 @@ TEST(ExplorationMission, BadInputIsAClearError)
     EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
 }
 
+TEST(ExplorationMission, InFlightPlansThatTurnTooFastAreNotTaken)
+{
+    // Replanning 3 m before the end of each path makes most plans in-flight ones.
+    errt::MissionOptions o = fastOptions();
+    o.replanDistance = 3.0;
+    o.maxInFlightTurn = 3.14159265358979323846;  // only the lateral-speed rule
+    o.maxInFlightLateralSpeed = 1e-6;            // any turn at speed is too fast
+    errt::ExplorationMission strict(twoRooms(), o);
+    const errt::MissionSummary a = strict.run();
+    std::size_t inFlight = 0, rejected = 0;
+    for (const auto &p : strict.log().plans)
+    {
+        inFlight += p.inFlight ? 1 : 0;
+        rejected += p.rejectedTurn ? 1 : 0;
+        EXPECT_TRUE(!p.rejectedTurn || p.inFlight);  // a plan from hover is always taken
+    }
+    EXPECT_GT(inFlight, 0u);
+    EXPECT_GT(rejected, 0u);
+    EXPECT_EQ(a.rejectedTurns, rejected);
+    EXPECT_EQ(a.outcome, errt::MissionSummary::Outcome::Complete) << a.message;
+
+    o.maxInFlightLateralSpeed = 100.0;  // nothing is too fast
+    errt::ExplorationMission lenient(twoRooms(), o);
+    const errt::MissionSummary b = lenient.run();
+    EXPECT_EQ(b.rejectedTurns, 0u);
+    EXPECT_EQ(b.outcome, errt::MissionSummary::Outcome::Complete) << b.message;
+
+    o.maxInFlightLateralSpeed = 0.0;
+    EXPECT_THROW(errt::ExplorationMission(twoRooms(), o), errt::Exception);
+    o.maxInFlightLateralSpeed = std::nan("");
+    EXPECT_THROW(errt::ExplorationMission(twoRooms(), o), errt::Exception);
+}
+
 /** The baselines fly the same missions: each explores the two rooms completely. */
 class BaselineMission : public ::testing::TestWithParam<errt::ExplorationPlanner>
 {
