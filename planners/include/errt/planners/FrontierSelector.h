@@ -53,7 +53,7 @@ namespace errt
             /** d0: distance offset of the score [m] (finite, > 0). */
             double distanceOffset{1.0};
             /** K: goals to try in plan() before giving up (>= 1). */
-            std::size_t maxTries{3};
+            std::size_t maxTries{10};
             /** RRT* iterations per try (>= 1). */
             unsigned int iterations{1500};
             /** RRT*'s extension range [m] (finite, > 0). */
