@@ -80,6 +80,14 @@ errt::World::World(std::shared_ptr<octomap::OcTree> tree, const Bounds &bounds, 
                         " hold no voxel centre");
     dims_ =
         Eigen::Vector3i(range.hi[0] - range.lo[0] + 1, range.hi[1] - range.lo[1] + 1, range.hi[2] - range.lo[2] + 1);
+    const std::uint64_t voxels = static_cast<std::uint64_t>(dims_.x()) * static_cast<std::uint64_t>(dims_.y()) *
+                                 static_cast<std::uint64_t>(dims_.z());
+    if (voxels > kMaxVoxels)
+        throw Exception("World: bounds " + formatPoint(bounds.min) + " - " + formatPoint(bounds.max) + " span " +
+                        std::to_string(dims_.x()) + " x " + std::to_string(dims_.y()) + " x " +
+                        std::to_string(dims_.z()) + " = " + std::to_string(voxels) + " voxels of " +
+                        std::to_string(resolution_) + " m, more than the " + std::to_string(kMaxVoxels) +
+                        " a world may hold");
 
     // Ground truth: unknown voxels inside the bounds are solid.
     filledUnknown_ = fillUnknown(*tree, tree->getRoot(), 0, {{0, 0, 0}}, range, tree->getClampingThresMaxLog());

@@ -35,12 +35,19 @@ namespace errt
     {
     public:
         /**
+         * @brief The most voxels a world's bounds may span (2^26, e.g. 400 x 400 x 400): beyond it, filling the
+         *        unknown space and the planner's dense snapshots would need gigabytes.
+         */
+        static constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 26;
+
+        /**
          * @brief A world made of @p tree inside @p bounds, with an optional free @p start.
          *
          * The tree is completed in place: unknown voxels inside @p bounds become occupied, every node is
          * set to max likelihood and the tree is pruned; it must not be modified afterwards.
-         * @throws errt::Exception for a null or empty tree, invalid bounds, bounds that hold no voxel centre
-         * or exceed OctoMap's key range, or a start that is not a finite point of a free voxel in the bounds.
+         * @throws errt::Exception for a null or empty tree, invalid bounds, bounds that hold no voxel centre,
+         * exceed OctoMap's key range or span more than kMaxVoxels voxels, or a start that is not a finite point
+         * of a free voxel in the bounds.
          */
         World(std::shared_ptr<octomap::OcTree> tree, const Bounds &bounds,
               std::optional<Eigen::Vector3d> start = std::nullopt, std::string description = {});

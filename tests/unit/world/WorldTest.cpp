@@ -185,6 +185,23 @@ TEST(World, ConstructorRejectsBadInput)
     huge.max.x() = 1e9;
     EXPECT_THROW(World(g.toOcTree(), huge), errt::Exception);
     EXPECT_THROW(World(g.toOcTree(), g.bounds(), Eigen::Vector3d(5, 1, 1)), errt::Exception);
+    // Inside OctoMap's key range but too many voxels (a fuzzed .bt with two far-apart voxels ran out of memory).
+    Bounds wide = g.bounds();
+    wide.min.x() = -30000.0;
+    wide.max.x() = 30000.0;
+    wide.max.y() = 400.0;  // 60000 x 400 x 4 = 96 M voxels
+    try
+    {
+        World(g.toOcTree(), wide);
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("a world may hold"), std::string::npos) << e.what();
+    }
+    Bounds justFits = g.bounds();
+    justFits.max = Eigen::Vector3d(512, 512, 256);  // exactly 2^26 voxels: accepted (rock around the grid)
+    EXPECT_NO_THROW(World(g.toOcTree(), justFits));
     VoxelGrid rock = g;
     rock.setState(Eigen::Vector3i(1, 1, 1), VoxelState::Occupied);
     EXPECT_THROW(World::fromGrid(rock, Eigen::Vector3d(1.5, 1.5, 1.5)), errt::Exception);
