@@ -112,6 +112,31 @@ namespace
     }
 
     // Collect the triangles of an assimp scene (node transforms applied), counting what is not a triangle.
+    /**
+     * Throws when @p path is a `.ply` whose first MiB holds no `end_header` line: assimp 5.2's PLY reader reads past
+     * the end of, or loops forever on, such a header (cut short or misspelt; found by tests/fuzz/fuzz_mesh_import).
+     */
+    void rejectPlyWithoutEndHeader(const std::string &path, const std::string &where)
+    {
+        std::string ext = std::filesystem::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (ext != ".ply")
+            return;
+        std::ifstream in(path, std::ios::binary);
+        std::string head(1 << 20, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(in.gcount()));
+        std::istringstream lines(head);
+        std::string line;
+        while (std::getline(lines, line))
+        {
+            const auto first = line.find_first_not_of(" \t\r"), last = line.find_last_not_of(" \t\r");
+            if (first != std::string::npos && line.compare(first, last + 1 - first, "end_header") == 0)
+                return;
+        }
+        throw errt::Exception(where + " cannot be read as a mesh: its PLY header has no 'end_header' line");
+    }
+
     /// Throws when a mesh of the scene has a face with no vertex indices (which assimp's triangulation aborts on).
     void rejectEmptyFaces(const aiScene &scene, const std::string &where)
     {
@@ -549,27 +574,7 @@ errt::World errt::MeshImporter::import(const std::string &path, const Options &o
     if (std::filesystem::file_size(path, ec) == 0 && !ec)
         throw Exception(where + " is empty (0 bytes), not a mesh file");
 
-    // assimp 5.2's PLY reader reads past the end of, or loops forever on, a header without its `end_header` line
-    // (cut short or misspelt; found by tests/fuzz/fuzz_mesh_import): such a file is rejected before it gets there.
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".ply")
-    {
-        std::ifstream in(path, std::ios::binary);
-        std::string head(1 << 20, '\0');
-        in.read(head.data(), static_cast<std::streamsize>(head.size()));
-        head.resize(static_cast<std::size_t>(in.gcount()));
-        std::istringstream lines(head);
-        std::string line;
-        bool ends = false;
-        while (!ends && std::getline(lines, line))
-        {
-            const auto first = line.find_first_not_of(" \t\r"), last = line.find_last_not_of(" \t\r");
-            ends = first != std::string::npos && line.compare(first, last + 1 - first, "end_header") == 0;
-        }
-        if (!ends)
-            throw Exception(where + " cannot be read as a mesh: its PLY header has no 'end_header' line");
-    }
+    rejectPlyWithoutEndHeader(path, where);
 
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);  // keep the file's axes
