@@ -5,7 +5,8 @@
 // large world (100 x 100 x 20 m at 0.5 m, 30 % explored) with the same parameters and local_box (see scene()).
 //
 // Every benchmark runs a fixed number of calls over seeds 1..10 and reports medians as counters (ms); the Google
-// Benchmark time column is the mean of all the work of one iteration and is not the figure to read.
+// Benchmark time column is the mean of all the work of one iteration and is not the figure to read. The weights are
+// ExplorationParameters' defaults (K_d = K_nu = K_a = 1) or those of a shipped preset (planners/config).
 #include "BenchmarkWorlds.h"
 
 #include <errt/exploration/GoalGenerator.h>
@@ -25,10 +26,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ob = ompl::base;
@@ -50,6 +54,22 @@ namespace
     double secondsSince(const ompl::time::point &start)
     {
         return ompl::time::seconds(ompl::time::now() - start);
+    }
+
+    /**
+     * The weights of @p tuning: 0 the defaults, 1 the greedy preset, 2 the conservative one (K_d, K_nu and K_a read
+     * from planners/config/<name>.yaml; its other keys, such as n_goal, are left out so that the rows compare
+     * at the same goals and iterations).
+     */
+    void applyTuning(int tuning, errt::ExplorationProblem::Parameters &parameters)
+    {
+        if (tuning == 0)
+            return;
+        const YAML::Node preset =
+            YAML::LoadFile(std::string(ERRT_PRESET_DIR) + (tuning == 1 ? "/greedy.yaml" : "/conservative.yaml"));
+        parameters.kD = preset["K_d"].as<double>();
+        parameters.kNu = preset["K_nu"].as<double>();
+        parameters.kA = preset["K_a"].as<double>();
     }
 
     /** The world, its snapshot and the start of a scene: 0 the paper cave, 1 the 100 x 100 x 20 m cave. */
@@ -134,8 +154,9 @@ namespace
         parameters.iter = iterations;
         parameters.nGoal = goals;
         parameters.localBox = state.range(2) == 1;
+        applyTuning(static_cast<int>(state.range(3)), parameters);
         std::vector<double> call, tree, nmpc, withoutNmpc, rrt, rrtCall;
-        double reachedGoals = 0.0, rrtReached = 0.0;
+        double reachedGoals = 0.0, rrtReached = 0.0, solves = 0.0;
         std::uint64_t k = 0;
         for (auto _ : state)
         {
@@ -147,6 +168,7 @@ namespace
             tree.push_back(r.times.tree);
             nmpc.push_back(r.times.nmpc);
             withoutNmpc.push_back(r.times.total - r.times.nmpc);
+            solves += static_cast<double>(r.nmpcSolves);
             for (const errt::Candidate &c : r.candidates)
                 reachedGoals += c.reached ? 1.0 : 0.0;
 
@@ -172,22 +194,28 @@ namespace
         state.counters["ratio_no_nmpc"] = median(withoutNmpc) / median(rrt);
         state.counters["goals_reached"] = reachedGoals / n;
         state.counters["rrtstar_reached"] = rrtReached / n;
+        state.counters["nmpc_solves"] = solves / n;
     }
     // The paper configuration, then the scaling tables: iterations (40 goals), goals (1500 iterations), large world.
+    // Arg tuning: 0 default weights, 1 greedy, 2 conservative (applyTuning()).
     BENCHMARK(BM_ERRTCallVsRRTstar)
-        ->ArgNames({"iter", "goals", "world"})
-        ->Args({1500, 40, 0})
-        ->Args({500, 40, 0})
-        ->Args({1000, 40, 0})
-        ->Args({2000, 40, 0})
-        ->Args({4000, 40, 0})
-        ->Args({8000, 40, 0})
-        ->Args({1500, 10, 0})
-        ->Args({1500, 20, 0})
-        ->Args({1500, 80, 0})
-        ->Args({1500, 160, 0})
-        ->Args({1500, 40, 1})
-        ->Args({4000, 40, 1})
+        ->ArgNames({"iter", "goals", "world", "tuning"})
+        ->Args({1500, 40, 0, 0})
+        ->Args({1500, 40, 0, 1})
+        ->Args({1500, 40, 0, 2})
+        ->Args({500, 40, 0, 0})
+        ->Args({1000, 40, 0, 0})
+        ->Args({2000, 40, 0, 0})
+        ->Args({4000, 40, 0, 0})
+        ->Args({8000, 40, 0, 0})
+        ->Args({1500, 10, 0, 0})
+        ->Args({1500, 20, 0, 0})
+        ->Args({1500, 80, 0, 0})
+        ->Args({1500, 160, 0, 0})
+        ->Args({1500, 40, 1, 0})
+        ->Args({4000, 40, 1, 0})
+        ->Args({1500, 10, 1, 0})
+        ->Args({1500, 160, 1, 0})
         ->Iterations(20)
         ->Unit(benchmark::kMillisecond);
 

@@ -136,7 +136,23 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si)
     declareExplorationParam<double>("interpolation_spacing", &P::interpolationSpacing, "0.01:0.01:100.");
     declareExplorationParam<double>("robot_radius", &P::robotRadius, "0.01:0.01:10.");
     declareExplorationParam<double>("goal_radius", &P::goalRadius, "0.01:0.01:100.");
-    declareExplorationParam<std::uint64_t>("seed", &P::seed, "1:1:4294967295");
+    // Through params(), `seed` also seeds the planner's own random choices (setLocalSeed), as a user of a planner
+    // parameter named seed expects; setExplorationParameters() leaves that to its caller (ExplorationProblem).
+    params_.declareParam<std::uint64_t>(
+        "seed",
+        [this](std::uint64_t value) {
+            try
+            {
+                updateExploration([&](ExplorationParameters &p) { p.seed = value; });
+            }
+            catch (const Exception &e)
+            {
+                throw std::invalid_argument(e.what());
+            }
+            setLocalSeed(static_cast<std::uint_fast32_t>(value));
+        },
+        [this] { return exploration_.seed; });
+    params_["seed"].setRangeSuggestion("1:1:4294967295");
     declareExplorationParam<bool>("pruning", &P::pruning, "0,1");
     declareExplorationParam<bool>("local_box", &P::localBox, "0,1");
     declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");
@@ -292,9 +308,30 @@ void errt::ERRT::resetResults()
     gainProgress_.store(std::numeric_limits<double>::quiet_NaN());
 }
 
+void errt::ERRT::warnIfWeightsDiffer() const
+{
+    const auto objective = std::dynamic_pointer_cast<const ExplorationObjective>(opt_);
+    if (!objective)
+        return;
+    const ExplorationParameters &p = exploration_;
+    if (objective->getDistanceWeight() == p.kD && objective->getGainWeight() == p.kNu &&
+        objective->getActuationWeight() == p.kA)
+        return;
+    OMPL_WARN(
+        "%s: the ExplorationObjective's weights (K_d %g, K_nu %g, K_a %g) rank the candidates; the planner's "
+        "parameters say K_d %g, K_nu %g, K_a %g (set both, or use errt::ExplorationProblem)",
+        getName().c_str(), objective->getDistanceWeight(), objective->getGainWeight(), objective->getActuationWeight(),
+        p.kD, p.kNu, p.kA);
+}
+
 void errt::ERRT::clear()
 {
     og::RRTstar::clear();
+    // A cleared planner starts the goal bias at the region's first goal again, so a re-solve with the same seeds
+    // replays the same tree.
+    if (pdef_)
+        if (const auto multi = std::dynamic_pointer_cast<MultiGoalRegion>(pdef_->getGoal()))
+            multi->resetSampling();
     resetResults();
     progressIterations_.store(0);
     bestCostProgress_.store(std::numeric_limits<double>::quiet_NaN());
@@ -313,6 +350,8 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
         times_.total = secondsSince(start);
         return ob::PlannerStatus::INVALID_GOAL;
     }
+
+    warnIfWeightsDiffer();
 
     // RRT* evaluates the condition once per iteration, before counting it: stop after iterationLimit_ of them.
     // The progress atomics are refreshed there, on the planning thread.

@@ -88,6 +88,15 @@ namespace
             throw errt::Exception("ExplorationProblem: " + error);
         if (!tree)
             throw errt::Exception("ExplorationProblem: the map is null");
+        const double factor = parameters.gRes / tree->getResolution();
+        if (parameters.gRes != 0.0 && (factor < 1.0 - 1e-6 || std::abs(factor - std::round(factor)) > 1e-6 * factor))
+        {
+            std::ostringstream s;
+            s << "ExplorationProblem: parameter 'g_res' is " << parameters.gRes
+              << "; it must be 0 (the map's own resolution) or a positive integer multiple of the map's resolution "
+              << tree->getResolution();
+            throw errt::Exception(s.str());
+        }
         if (!bounds.isValid())
             throw errt::Exception(
                 "ExplorationProblem: the bounds are not finite or empty (max must exceed min on every axis)");

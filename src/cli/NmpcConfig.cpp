@@ -80,6 +80,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
          [&](const YAML::Node &n) {
              if (!n.IsMap())
                  throw CliError(yamlWhere(s, "solver.ipopt", n) + ": expected a map of Ipopt option names to values");
+             yamlRejectDuplicateKeys(n, s, "solver.ipopt");
              for (const auto &entry : n)
              {
                  const std::string name = entry.first.as<std::string>();

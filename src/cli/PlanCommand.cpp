@@ -92,8 +92,15 @@ namespace
         errt::cli::require(invalid.empty(), invalid);
 
         errt::ExplorationProblem problem;
-        const errt::ExplorationProblem::Result r =
-            problem.solve(tree, bounds, errt::ExplorationProblem::uavState(start), p);
+        errt::ExplorationProblem::Result r;
+        try
+        {
+            r = problem.solve(tree, bounds, errt::ExplorationProblem::uavState(start), p);
+        }
+        catch (const errt::Exception &e)  // a parameter that does not fit this map (g_res), bounds too large, ...
+        {
+            throw errt::cli::CliError(e.what());
+        }
         if (r.outcome == errt::ExplorationProblem::Outcome::InvalidStart)
             throw errt::cli::CliError("--start: " + r.message);
 

@@ -84,6 +84,7 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
         return found;  // an empty file: nothing changes
     if (!node.IsMap())
         throw CliError(source + ": the configuration must be a map of keys to values");
+    yamlRejectDuplicateKeys(node, source, "");
     for (const auto &entry : node)
     {
         const std::string key = entry.first.as<std::string>();

@@ -153,6 +153,25 @@ std::string errt::cli::yamlChoice(const std::string &source, const std::string &
                    (node.IsScalar() ? ", got '" + node.Scalar() + "'" : ""));
 }
 
+void errt::cli::yamlRejectDuplicateKeys(const YAML::Node &node, const std::string &source, const std::string &what)
+{
+    if (!node.IsMap())
+        return;
+    std::map<std::string, YAML::Node> seen;
+    for (const auto &entry : node)
+    {
+        const std::string key = entry.first.as<std::string>();
+        const auto [it, inserted] = seen.emplace(key, entry.first);
+        if (inserted)
+            continue;
+        std::string first;
+        if (!it->second.Mark().is_null())
+            first = " (first at line " + std::to_string(it->second.Mark().line + 1) + ")";
+        throw CliError(yamlWhere(source, what.empty() ? key : what + "." + key, entry.first) + " is given twice" +
+                       first);
+    }
+}
+
 void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                              const YamlHandlers &handlers)
 {
@@ -161,6 +180,7 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
     if (!node.IsMap())
         throw CliError(source + ": " + (what.empty() ? "the configuration" : "'" + what + "'") +
                        " must be a map of keys to values");
+    yamlRejectDuplicateKeys(node, source, what);
     for (const auto &entry : node)
     {
         const std::string key = entry.first.as<std::string>();

@@ -33,12 +33,19 @@ namespace errt::cli
     std::string yamlChoice(const std::string &source, const std::string &key, const YAML::Node &node,
                            const std::vector<std::string> &allowed);
 
+    /**
+     * @brief A CliError "SOURCE:LINE: key 'WHAT.KEY' is given twice (first at line L)" when the map @p node holds a
+     * key more than once (YAML forbids it; yaml-cpp keeps both, and a later one would silently win).
+     */
+    void yamlRejectDuplicateKeys(const YAML::Node &node, const std::string &source, const std::string &what);
+
     /** @brief One handler per allowed key. */
     using YamlHandlers = std::map<std::string, std::function<void(const YAML::Node &)>>;
     /**
      * @brief Strict map parsing: calls the handler of every key of the map @p node; an unknown key is a CliError
      * naming it and @p source and suggesting the closest known key. @p what names the map in messages and prefixes
-     * its keys ("what.key"); empty for the top level of a file. A null @p node (an empty map) calls no handler.
+     * its keys ("what.key"); empty for the top level of a file. A null @p node (an empty map) calls no handler. A key
+     * given twice is an error (yamlRejectDuplicateKeys()).
      */
     void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                       const YamlHandlers &handlers);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace
@@ -222,18 +223,31 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
     robotRadius_ = options.robotRadius;
     unknownIsObstacle_ = options.unknownIsObstacle;
 
+    // Grid extent in double first: bounds far larger than the map must not overflow the int indices.
+    Eigen::Vector3d lo, hi;
     for (int i = 0; i < 3; ++i)
     {
-        const int lo = static_cast<int>(std::floor(bounds_.min[i] * inverseResolution_ + kEps));
-        const int hi = static_cast<int>(std::ceil(bounds_.max[i] * inverseResolution_ - kEps));
-        originIndex_[i] = lo;
-        dims_[i] = std::max(1, hi - lo);
+        lo[i] = std::floor(bounds_.min[i] * inverseResolution_ + kEps);
+        hi[i] = std::ceil(bounds_.max[i] * inverseResolution_ - kEps);
+    }
+    const Eigen::Vector3d extent = (hi - lo).cwiseMax(1.0);
+    const double cells = extent.prod();
+    const double indexLimit = static_cast<double>(std::numeric_limits<int>::max());
+    if (!(cells <= static_cast<double>(kMaxVoxels)) || !(lo.cwiseAbs().maxCoeff() < indexLimit) ||
+        !(hi.cwiseAbs().maxCoeff() < indexLimit))
+    {
+        std::ostringstream s;
+        s << "PlanningMap: bounds min (" << bounds_.min.transpose() << ") max (" << bounds_.max.transpose()
+          << ") at resolution " << resolution_ << " would make a grid of " << cells << " voxels (at most " << kMaxVoxels
+          << "); use a coarser resolution or smaller bounds";
+        throw Exception(s.str());
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+        originIndex_[i] = static_cast<int>(lo[i]);
+        dims_[i] = static_cast<int>(extent[i]);
     }
     origin_ = originIndex_.cast<double>() * resolution_;
-    const double cells = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
-    if (cells > 2e9)
-        throw Exception("PlanningMap: the grid would have " + std::to_string(cells) +
-                        " voxels; use a coarser resolution or smaller bounds");
 
     // Offsets of the cells whose box is closer than the robot radius to some point of the centre cell.
     const int w = static_cast<int>(std::ceil(robotRadius_ * inverseResolution_));

@@ -102,6 +102,15 @@ if(CASE STREQUAL "log")
   expect_match("${OUT}" "log [^\n]*planning_cave30.log")
   set(SNAPSHOT cave30)
   parse_log("${log}" 1 ERRT RRTstar NBVP ERRTnoNMPC)
+  # ERRT's progress properties are recorded (both ERRT entries: ERRT and ERRTnoNMPC).
+  file(READ "${log}" text)
+  string(REGEX MATCHALL "5 progress properties for each run\nbest cost REAL\ngoals reached INTEGER\ninformation gain REAL\niterations INTEGER\ntime REAL\n"
+         progress "${text}")
+  list(LENGTH progress blocks)
+  if(NOT blocks EQUAL 2)
+    message(FATAL_ERROR "${log}: ${blocks} ERRT progress blocks with 'best cost REAL', 'goals reached INTEGER', "
+                        "'information gain REAL', 'iterations INTEGER', expected 2")
+  endif()
   find_program(STATISTICS ompl_benchmark_statistics)
   if(STATISTICS)
     expect_match("${OUT}" "database [^\n]*planning.db")

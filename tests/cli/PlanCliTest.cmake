@@ -13,6 +13,13 @@ file(MAKE_DIRECTORY "${WORK}")
 set(RUN_DIRECTORY "${WORK}")
 include(${CMAKE_CURRENT_LIST_DIR}/CliTestCommon.cmake)
 
+# expect_exit_code(<code>): the last run() exited with <code>.
+function(expect_exit_code code)
+  if(NOT RC EQUAL ${code})
+    message(FATAL_ERROR "exit code ${RC}, expected ${code}\nstderr: ${ERR}")
+  endif()
+endfunction()
+
 # check_plan(<planner>): the JSON fields of one call.
 function(check_plan planner)
   run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --goals 10 --iterations 500 --seed 2 --planner ${planner} --json)
@@ -124,6 +131,22 @@ elseif(CASE STREQUAL "config_wrong_type")
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)
   run("--config: cannot read config file 'nosuch' \\(and it is not a preset"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config nosuch)
+elseif(CASE STREQUAL "config_duplicate_key")
+  # YAML forbids a key twice; a later value must not silently win.
+  config(duplicate.yaml "K_nu: 1" "K_d: 2" "K_nu: 7")
+  run("--config: duplicate.yaml:4: key 'K_nu' is given twice \\(first at line 2\\)"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config duplicate.yaml)
+elseif(CASE STREQUAL "map_dependent_errors")
+  # Valid on their own, wrong for this map: exit 2 and one line naming what is wrong, never an overflow or a hang.
+  config(grid.yaml "g_res: 1.5")
+  run("ExplorationProblem: parameter 'g_res' is 1.5; it must be 0 \\(the map's own resolution\\) or a positive integer multiple of the map's resolution 1"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config grid.yaml)
+  expect_exit_code(2)
+  foreach(far 1e300 1e7)
+    run("PlanningMap: bounds .* would make a grid of .* voxels \\(at most 268435456\\)"
+        plan --map "${MAP}" --start 10.5 17.5 1.5 --bounds 0 8 0 ${far} 25 4)
+    expect_exit_code(2)
+  endforeach()
 else()
   message(FATAL_ERROR "unknown case '${CASE}'")
 endif()

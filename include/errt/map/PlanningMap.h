@@ -41,6 +41,9 @@ namespace errt
     class PlanningMap
     {
     public:
+        /** @brief The most voxels a grid may have (2^28, about 270 M: the 100 x 100 x 20 m world at 0.1 m is 20 M). */
+        static constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 28;
+
         /** @brief Construction options. */
         struct Options
         {
@@ -56,8 +59,8 @@ namespace errt
         /**
          * @brief Snapshot @p tree inside @p bounds.
          * @throws errt::Exception for a null or empty tree, invalid bounds or bounds that hold no known voxel of
-         * the tree, a negative or non-finite radius, or a resolution that is not a positive integer
-         * multiple of the octree's.
+         * the tree, a negative or non-finite radius, a resolution that is not a positive integer
+         * multiple of the octree's, or bounds that make a grid of more than kMaxVoxels voxels.
          */
         PlanningMap(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Options &options);
 

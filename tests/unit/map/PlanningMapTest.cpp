@@ -170,6 +170,21 @@ TEST(PlanningMap, BadInput)
     EXPECT_THROW(PlanningMap(tree, box({0, 0, 0}, {0, 2, 2}), opts(0.2)), errt::Exception);
     EXPECT_THROW(PlanningMap(tree, box({0, 0, std::nan("")}, {2, 2, 2}), opts(0.2)), errt::Exception);
     EXPECT_THROW(PlanningMap(tree, box({10, 10, 10}, {12, 12, 12}), opts(0.2)), errt::Exception);  // outside
+    // Bounds far beyond the map: rejected before any index is computed (1e300 would overflow an int), and before
+    // a grid of more than kMaxVoxels is allocated (1e7 m of 0.5 m voxels by 8 x 8 is 1.3e9).
+    for (const double far : {1e300, 1e7})
+    {
+        try
+        {
+            PlanningMap(tree, box({0, 0, 0}, {far, 4, 4}), opts(0.2));
+            ADD_FAILURE() << "bounds up to " << far << " were accepted";
+        }
+        catch (const errt::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("would make a grid of"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(PlanningMap(tree, box({0, 0, 0}, {1000, 4, 4}), opts(0.2)));  // 128 000 voxels: fine
     try
     {
         PlanningMap(tree, b, opts(0.2, 0.75));

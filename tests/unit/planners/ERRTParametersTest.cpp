@@ -176,3 +176,24 @@ TEST(ERRTParameters, ExplorationParametersRoundTripAndDriveTheTreeSettings)
     EXPECT_TRUE(planner.params().setParam("range", "3"));
     EXPECT_EQ(planner.getExplorationParameters().range, 3.0);
 }
+
+namespace
+{
+    /** ERRT with its random generator's seed visible. */
+    class SeedVisibleERRT : public errt::ERRT
+    {
+    public:
+        using errt::ERRT::ERRT;
+        std::uint_fast32_t localSeed() const { return rng_.getLocalSeed(); }
+    };
+}  // namespace
+
+TEST(ERRTParameters, SeedSetThroughParamsSeedsThePlannersOwnRandomChoices)
+{
+    SeedVisibleERRT planner(space3());
+    ASSERT_TRUE(planner.params().setParam("seed", "7"));
+    EXPECT_EQ(planner.getExplorationParameters().seed, 7u);
+    EXPECT_EQ(planner.localSeed(), 7u);
+    EXPECT_FALSE(planner.params().setParam("seed", "0"));
+    EXPECT_EQ(planner.localSeed(), 7u);  // a rejected value changes nothing
+}

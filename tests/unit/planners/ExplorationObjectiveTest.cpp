@@ -3,6 +3,8 @@
 
 #include "PlannerTestSetup.h"
 
+#include "OmplLogCapture.h"
+
 #include <errt/Exception.h>
 #include <errt/exploration/GoalGenerator.h>
 #include <errt/exploration/InformationGain.h>
@@ -166,7 +168,15 @@ TEST(ExplorationObjective, ERRTSelectsByTheObjectiveAsTheEvaluatorDoesAndReports
     ompl::RNG::setSeed(21);
     const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
     const auto planner = setup.planner(pdef);
-    ASSERT_EQ(planner->ob::Planner::solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    {
+        // The planner's own K_nu (1) is not the objective's (0.5): solve() says which ranks the candidates.
+        errt::test::OmplLogCapture capture;
+        ASSERT_EQ(planner->ob::Planner::solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_NE(capture.text().find("weights (K_d 1, K_nu 0.5, K_a 1) rank the candidates; the planner's "
+                                      "parameters say K_d 1, K_nu 1, K_a 1"),
+                  std::string::npos)
+            << capture.text();
+    }
     EXPECT_FALSE(planner->wasInterrupted());
     const int selected = planner->getSelected();
     ASSERT_GE(selected, 0);
@@ -193,6 +203,14 @@ TEST(ExplorationObjective, ERRTSelectsByTheObjectiveAsTheEvaluatorDoesAndReports
                 1e-8 * std::max(1.0, std::abs(best.cost)));
     EXPECT_EQ(std::stod(planner->getPlannerProgressProperties().at("information gain REAL")()), best.informationGain);
     EXPECT_GT(best.informationGain, 0.0);
+
+    // With the planner's K_nu set to the objective's, nothing to warn about.
+    ASSERT_TRUE(planner->params().setParam("K_nu", "0.5"));
+    planner->clear();
+    pdef->clearSolutionPaths();
+    errt::test::OmplLogCapture capture;
+    planner->ob::Planner::solve(60.0);
+    EXPECT_EQ(capture.text().find("rank the candidates"), std::string::npos) << capture.text();
 }
 
 TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)

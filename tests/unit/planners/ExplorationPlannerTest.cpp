@@ -408,6 +408,21 @@ TEST(ExplorationProblem, StartInRockOrUnknownIsInvalidStart)
     const auto o = problem.solve(cave.known, bounds, errt::ExplorationProblem::uavState(outside), testParameters(1));
     EXPECT_EQ(o.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
     EXPECT_NE(o.message.find("outside"), std::string::npos) << o.message;
+
+    // Free in the world, but not yet known: the robot cannot be there as far as the map says.
+    Eigen::Vector3d unknown = Eigen::Vector3d::Constant(std::nan(""));
+    for (double x = bounds.min.x() + 0.5; x < bounds.max.x() && !unknown.allFinite(); x += 1.0)
+        for (double y = bounds.min.y() + 0.5; y < bounds.max.y() && !unknown.allFinite(); y += 1.0)
+        {
+            const Eigen::Vector3d p(x, y, bounds.min.z() + 1.5);
+            if (cave.world->state(p) == errt::VoxelState::Free && cave.known->search(p.x(), p.y(), p.z()) == nullptr)
+                unknown = p;
+        }
+    ASSERT_TRUE(unknown.allFinite());
+    const auto u = problem.solve(cave.known, bounds, errt::ExplorationProblem::uavState(unknown), testParameters(1));
+    EXPECT_EQ(u.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
+    EXPECT_EQ(u.status, ob::PlannerStatus::INVALID_START);
+    EXPECT_NE(u.message.find("unknown space"), std::string::npos) << u.message;
 }
 
 TEST(ExplorationProblem, RejectsBadParametersByName)
@@ -444,6 +459,9 @@ TEST(ExplorationProblem, RejectsBadParametersByName)
     p = testParameters(1);
     p.robotRadius = 0.0;
     expectNamed(p, "robot_radius");
+    p = testParameters(1);
+    p.gRes = 1.5;  // valid on its own, but not a multiple of this map's 1 m voxels
+    expectNamed(p, "g_res");
     EXPECT_THROW(problem.solve(nullptr, cave.world->bounds(), x0, testParameters(1)), errt::Exception);
 }
 
@@ -458,15 +476,14 @@ TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
     std::size_t reached = 0;
     for (const auto &c : r.candidates)
         reached += c.reached ? 1 : 0;
-    EXPECT_LE(reached, 1u);
-    if (r.outcome == errt::ExplorationProblem::Outcome::Selected)
-    {
-        EXPECT_EQ(reached, 1u);
-        EXPECT_EQ(r.path.front(), cave.start);
-        EXPECT_GT(r.evaluations[static_cast<std::size_t>(r.selected)].gain, 0u);
-    }
-    else
-        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate);
+    // RRT* plans toward one goal (the first goal-generation pick) and that candidate is evaluated as ERRT's are.
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+    EXPECT_EQ(reached, 1u);
+    EXPECT_EQ(r.path.front(), cave.start);
+    const auto &e = r.evaluations[static_cast<std::size_t>(r.selected)];
+    EXPECT_GT(e.gain, 0u);
+    EXPECT_TRUE(std::isfinite(e.actuation));
+    EXPECT_DOUBLE_EQ(e.total, e.lowerBound + p.kA * e.actuation);
 }
 
 TEST(ExplorationProblem, ShippedMapIsThePaperCave)

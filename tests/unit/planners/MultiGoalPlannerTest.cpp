@@ -357,6 +357,23 @@ TEST(ERRTMultiGoal, RepeatedSolveAndClear)
     }
 }
 
+TEST(ERRTMultiGoal, ClearRestartsTheGoalSamplingAtTheFirstGoal)
+{
+    ompl::RNG::setSeed(3);
+    Map map;
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 300);
+    planner->ob::Planner::solve(10.0);
+    // The goal bias has moved the region's cycle on; clear() starts it again, so a re-solve replays the tree.
+    ob::State *sample = map.si->allocState();
+    map.goals->sampleGoal(sample);
+    ASSERT_GT(map.si->distance(sample, map.goals->getGoal(0)), 0.0);
+    planner->clear();
+    map.goals->sampleGoal(sample);
+    EXPECT_EQ(map.si->distance(sample, map.goals->getGoal(0)), 0.0);
+    map.si->freeState(sample);
+}
+
 TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
 {
     ompl::RNG::setSeed(7);

@@ -33,7 +33,10 @@ namespace errt
      * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
      * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
      * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
-     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Setting a value
+     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Two of them act on
+     * the planner itself as well: `seed` set through params() also seeds the planner's own random choices
+     * (setLocalSeed()), and when the problem's objective is an errt::ExplorationObjective whose weights differ from
+     * `K_d`, `K_nu`, `K_a`, solve() warns (the objective's weights rank the candidates). Setting a value
      * outside its interval through params() fails (setParam() returns false, a warning names the parameter and
      * its bound, the value is unchanged); the C++ setters throw errt::Exception.
      *
@@ -100,7 +103,7 @@ namespace errt
         /** @brief Grow the tree for at most `iterations` iterations or until @p ptc, then extract and select. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
 
-        /** @brief Clear the tree and all per-goal results. */
+        /** @brief Clear the tree and all per-goal results; a MultiGoalRegion goal samples from its first goal again. */
         void clear() override;
 
         /**
@@ -165,6 +168,8 @@ namespace errt
 
     private:
         void resetResults();
+        /** An OMPL warning when the problem's ExplorationObjective weighs differently from K_d, K_nu, K_a here. */
+        void warnIfWeightsDiffer() const;
         void extractCandidates(const MultiGoalRegion &goals, const ompl::base::PlannerTerminationCondition &ptc);
         void evaluateWithObjective(std::vector<Candidate> &candidates,
                                    const ompl::base::PlannerTerminationCondition &ptc) const;

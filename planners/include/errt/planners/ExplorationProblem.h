@@ -118,8 +118,9 @@ namespace errt
          * @p tree inside @p bounds.
          *
          * @p ptc bounds the tree stage (with `iter`) and ERRT's improvement stage (checked between candidates; at
-         * least one reached candidate is improved, the others are marked Candidate::interrupted). The NMPC
-         * evaluation of the improved candidates is not cut short.
+         * least one reached candidate is improved, the others are marked Candidate::interrupted) and the NMPC
+         * stage (checked before each round of solves after the first one; the unsolved candidates that could still
+         * have won are marked interrupted, and the best solved one is selected).
          * @throws errt::Exception for a null or empty tree, invalid bounds, a state of the wrong size or not
          * finite, or invalid parameters (the message names the parameter).
          */
