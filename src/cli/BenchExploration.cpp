@@ -948,7 +948,7 @@ void errt::cli::registerBenchExplorationCommand(CLI::App &bench)
     cmd->add_option("--runs", args->runs, "Runs (seeds) per planner, tuning and world")
         ->check(CLI::Range(1u, 1000000u))
         ->capture_default_str();
-    cmd->add_option("--planners", args->planners, "Comma-separated planners: errt")
+    cmd->add_option("--planners", args->planners, "Comma-separated planners: errt, nbvp, frontier")
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--tunings", args->tunings, "Comma-separated tunings: greedy, conservative or YAML files")

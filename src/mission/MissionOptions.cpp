@@ -22,7 +22,7 @@ errt::ExplorationProblem::Parameters errt::MissionOptions::defaultPlanner()
 {
     ExplorationProblem::Parameters p;
     // Goals are sampled in a box around the vehicle first (falling back to the whole known map when it yields
-    // none), and not closer than the replanning distance, so that a new path leads somewhere new.
+    // none), and at least 1 m from the robot, so that a new path leads somewhere new.
     p.localBox = true;
     p.localBoxHalfExtent = Eigen::Vector3d(p.rS + 2.0, p.rS + 2.0, p.rS + 2.0);
     p.minGoalDistance = 1.0;

@@ -64,7 +64,8 @@ namespace errt
         PathFollower::Options follower;
         /** @brief Simulated vehicle (integration step, localisation noise, body radius). */
         VehicleSimulator::Options vehicle;
-        /** @brief Seed of the whole mission: planner calls use seed + call index, the noise uses seed. */
+        /** @brief Seed of the whole mission: call k of the planner uses a seed
+         * derived from seed and k (docs/missions.md), the noise uses seed. */
         std::uint64_t seed{1};
 
         /** @brief The planner defaults of a mission: the paper's Table I with goals sampled near the robot first. */
