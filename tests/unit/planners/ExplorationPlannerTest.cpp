@@ -1,6 +1,7 @@
 // ExplorationEvaluator (paper cost, exact pruning) and ExplorationProblem (one exploration call) on the paper cave.
 
 #include "PlannerTestSetup.h"
+#include "TestMaps.h"
 
 #include <errt/Exception.h>
 #include <errt/exploration/InformationGain.h>
@@ -522,4 +523,95 @@ TEST(ExplorationProblem, OneIterationStillReportsEveryGoal)
     }
     else
         EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+}
+
+namespace
+{
+    /**
+     * A hand-built 24 x 8 x 4 m map at 1 m: known free space for x < 12 with a wall at x = 6 (a 2 m gap at
+     * y >= 6), a small unknown pocket near the start (x in [2, 4), y in [6, 8), z in [1, 3)) and everything at
+     * x >= 12 unknown. Short paths see the pocket, longer ones the large unknown half.
+     */
+    std::shared_ptr<const octomap::OcTree> handBuiltMap()
+    {
+        auto tree = errt::test::makeTree(1.0);
+        errt::test::fillBox(*tree, {0, 0, 0}, {12, 8, 4}, false);
+        errt::test::fillBox(*tree, {6, 0, 0}, {7, 6, 4}, true);
+        for (int x = 2; x < 4; ++x)
+            for (int y = 6; y < 8; ++y)
+                for (int z = 1; z < 3; ++z)
+                    tree->deleteNode(tree->coordToKey(x + 0.5, y + 0.5, z + 0.5));
+        return tree;
+    }
+
+    errt::Bounds handBuiltBounds()
+    {
+        errt::Bounds b;
+        b.min = Eigen::Vector3d::Zero();
+        b.max = Eigen::Vector3d(24, 8, 4);
+        return b;
+    }
+}  // namespace
+
+TEST(ExplorationProblem, OnAHandBuiltMapTheWeightsDecideAsStated)
+{
+    const auto tree = handBuiltMap();
+    const errt::Bounds bounds = handBuiltBounds();
+    const auto x0 = errt::ExplorationProblem::uavState(Eigen::Vector3d(1.5, 1.5, 1.5));
+    errt::ExplorationProblem problem;
+    const auto plan = [&](double kD, double kNu, double kA, bool pruning) {
+        auto p = testParameters(3, 1000, 20);
+        p.kD = kD;
+        p.kNu = kNu;
+        p.kA = kA;
+        p.pruning = pruning;
+        auto r = problem.solve(tree, bounds, x0, p);
+        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+        return r;
+    };
+    const auto eligible = [](const errt::ExplorationProblem::Result &r, std::size_t i) {
+        return r.candidates[i].reached && r.candidates[i].path && r.evaluations[i].gain > 0;
+    };
+
+    // K_nu = K_a = 0: the shortest candidate that sees unknown space wins (by brute force over the candidates).
+    const auto shortest = plan(1.0, 0.0, 0.0, true);
+    ASSERT_GE(shortest.selected, 0);
+    for (std::size_t i = 0; i < shortest.candidates.size(); ++i)
+    {
+        if (eligible(shortest, i))
+        {
+            EXPECT_GE(shortest.candidates[i].length,
+                      shortest.candidates[static_cast<std::size_t>(shortest.selected)].length)
+                << "candidate " << i;
+        }
+    }
+
+    // A large K_nu: the highest-gain candidate wins.
+    const auto gainy = plan(1.0, 1e6, 1.0, true);
+    ASSERT_GE(gainy.selected, 0);
+    std::size_t most = 0;
+    for (std::size_t i = 0; i < gainy.candidates.size(); ++i)
+        if (eligible(gainy, i))
+            most = std::max(most, gainy.evaluations[i].gain);
+    EXPECT_EQ(gainy.evaluations[static_cast<std::size_t>(gainy.selected)].gain, most);
+    // The two weightings pick different paths on this map: the pocket is near, the large unknown half far.
+    EXPECT_NE(shortest.evaluations[static_cast<std::size_t>(shortest.selected)].gain, most);
+
+    // Default weights: full evaluation solves every eligible candidate; the selection is the least total (brute
+    // force over the evaluations), and pruning selects the same candidate with the same total.
+    const auto full = plan(1.0, 1.0, 1.0, false);
+    ASSERT_GE(full.selected, 0);
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < full.candidates.size(); ++i)
+        if (eligible(full, i))
+        {
+            ASSERT_TRUE(std::isfinite(full.evaluations[i].total)) << "candidate " << i;
+            EXPECT_DOUBLE_EQ(full.evaluations[i].total, full.evaluations[i].lowerBound + full.evaluations[i].actuation);
+            least = std::min(least, full.evaluations[i].total);
+        }
+    EXPECT_EQ(full.evaluations[static_cast<std::size_t>(full.selected)].total, least);
+    const auto pruned = plan(1.0, 1.0, 1.0, true);
+    EXPECT_EQ(pruned.selected, full.selected);
+    EXPECT_EQ(pruned.evaluations[static_cast<std::size_t>(pruned.selected)].total, least);
+    EXPECT_LE(pruned.nmpcSolves, full.nmpcSolves);
 }
