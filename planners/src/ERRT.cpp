@@ -74,12 +74,12 @@ namespace
 
 template <typename T>
 void errt::ERRT::declareExplorationParam(const std::string &name, T ExplorationParameters::*member,
-                                         const std::string &range)
+                                         const std::string &range, std::function<void(T)> afterSet)
 {
     // OMPL's setParam() reports std::invalid_argument as a failed set (returns false, logs the message).
     params_.declareParam<T>(
         name,
-        [this, member](T value) {
+        [this, member, afterSet](T value) {
             try
             {
                 updateExploration([&](ExplorationParameters &p) { p.*member = value; });
@@ -88,6 +88,8 @@ void errt::ERRT::declareExplorationParam(const std::string &name, T ExplorationP
             {
                 throw std::invalid_argument(e.what());
             }
+            if (afterSet)
+                afterSet(value);
         },
         [this, member] { return exploration_.*member; });
     params_[name].setRangeSuggestion(range);
@@ -138,21 +140,9 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si)
     declareExplorationParam<double>("goal_radius", &P::goalRadius, "0.01:0.01:100.");
     // Through params(), `seed` also seeds the planner's own random choices (setLocalSeed), as a user of a planner
     // parameter named seed expects; setExplorationParameters() leaves that to its caller (ExplorationProblem).
-    params_.declareParam<std::uint64_t>(
-        "seed",
-        [this](std::uint64_t value) {
-            try
-            {
-                updateExploration([&](ExplorationParameters &p) { p.seed = value; });
-            }
-            catch (const Exception &e)
-            {
-                throw std::invalid_argument(e.what());
-            }
-            setLocalSeed(static_cast<std::uint_fast32_t>(value));
-        },
-        [this] { return exploration_.seed; });
-    params_["seed"].setRangeSuggestion("1:1:4294967295");
+    declareExplorationParam<std::uint64_t>("seed", &P::seed, "1:1:4294967295", [this](std::uint64_t value) {
+        setLocalSeed(static_cast<std::uint_fast32_t>(value));
+    });
     declareExplorationParam<bool>("pruning", &P::pruning, "0,1");
     declareExplorationParam<bool>("local_box", &P::localBox, "0,1");
     declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");

@@ -88,8 +88,7 @@ namespace
             throw errt::Exception("ExplorationProblem: " + error);
         if (!tree)
             throw errt::Exception("ExplorationProblem: the map is null");
-        const double factor = parameters.gRes / tree->getResolution();
-        if (parameters.gRes != 0.0 && (factor < 1.0 - 1e-6 || std::abs(factor - std::round(factor)) > 1e-6 * factor))
+        if (parameters.gRes != 0.0 && errt::PlanningMap::poolFactor(parameters.gRes, tree->getResolution()) == 0)
         {
             std::ostringstream s;
             s << "ExplorationProblem: parameter 'g_res' is " << parameters.gRes

@@ -186,6 +186,15 @@ namespace
     };
 }  // namespace
 
+int errt::PlanningMap::poolFactor(double resolution, double treeResolution)
+{
+    const double factor = resolution / treeResolution;
+    if (!(factor >= 0.5 && factor < 1e6))  // also NaN; keeps lround in range
+        return 0;
+    const long n = std::lround(factor);
+    return std::abs(factor - static_cast<double>(n)) > 1e-6 * factor ? 0 : static_cast<int>(n);
+}
+
 errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
                                const Options &options)
     : tree_(std::move(tree)), bounds_(bounds)
@@ -209,9 +218,8 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
         throw Exception("PlanningMap: grid resolution must be finite and >= 0 (0 = the octree's), got " +
                         std::to_string(options.resolution));
     resolution_ = options.resolution == 0.0 ? treeRes : options.resolution;
-    const double factor = resolution_ / treeRes;
-    poolFactor_ = static_cast<int>(std::lround(factor));
-    if (poolFactor_ < 1 || std::abs(factor - poolFactor_) > 1e-6 * factor)
+    poolFactor_ = poolFactor(resolution_, treeRes);
+    if (poolFactor_ == 0)
     {
         std::ostringstream s;
         s << "PlanningMap: grid resolution " << resolution_ << " must be a positive integer multiple of the octree's "

@@ -44,6 +44,13 @@ namespace errt
         /** @brief The most voxels a grid may have (2^28, about 270 M: the 100 x 100 x 20 m world at 0.1 m is 20 M). */
         static constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 28;
 
+        /**
+         * @brief How many octree voxels make one grid voxel per axis for a grid of @p resolution (> 0) on an octree
+         * of @p treeResolution: the integer n with resolution = n * treeResolution (within 1e-6 relative), or 0 when
+         * there is none (the resolution is then not usable).
+         */
+        static int poolFactor(double resolution, double treeResolution);
+
         /** @brief Construction options. */
         struct Options
         {

@@ -399,3 +399,14 @@ TEST(PlanningMap, UnknownEnumeration)
     }
     EXPECT_EQ(cyl, cylBrute);
 }
+
+TEST(PlanningMap, PoolFactorIsTheIntegerRatioOfTheResolutionsOrZero)
+{
+    EXPECT_EQ(PlanningMap::poolFactor(0.5, 0.5), 1);
+    EXPECT_EQ(PlanningMap::poolFactor(1.0, 0.5), 2);
+    EXPECT_EQ(PlanningMap::poolFactor(1.0 + 1e-9, 0.5), 2);
+    EXPECT_EQ(PlanningMap::poolFactor(0.75, 0.5), 0);
+    EXPECT_EQ(PlanningMap::poolFactor(0.2, 0.5), 0);
+    EXPECT_EQ(PlanningMap::poolFactor(1e300, 0.5), 0);
+    EXPECT_EQ(PlanningMap::poolFactor(std::nan(""), 0.5), 0);
+}

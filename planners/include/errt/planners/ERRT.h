@@ -176,7 +176,7 @@ namespace errt
         void updateExploration(const std::function<void(ExplorationParameters &)> &change);
         template <typename T>
         void declareExplorationParam(const std::string &name, T ExplorationParameters::*member,
-                                     const std::string &range);
+                                     const std::string &range, std::function<void(T)> afterSet = {});
         void declareVectorParam(const std::string &name, Eigen::Vector3d ExplorationParameters::*member,
                                 const std::string &range);
 
