@@ -11,6 +11,7 @@
 
 #include "BenchCommand.h"
 #include "CliError.h"
+#include "IntegerOption.h"
 #include "MissionConfig.h"
 #include "MissionOutputs.h"
 #include "WorldSource.h"
@@ -286,6 +287,9 @@ namespace
             require(!tunings.empty(), "--tunings: empty list");
             require(!worlds.empty(), "--worlds: empty list");
             require(runs >= 1, "--runs: must be >= 1");
+            require(seedBase <= std::numeric_limits<std::uint64_t>::max() - (runs - 1),
+                    "--seed-base: " + std::to_string(seedBase) + " + " + std::to_string(runs) +
+                        " runs passes the largest seed " + std::to_string(std::numeric_limits<std::uint64_t>::max()));
             tuningLabels.clear();
             worldLabels.clear();
             for (const auto &t : tunings)
@@ -946,7 +950,7 @@ void errt::cli::registerBenchExplorationCommand(CLI::App &bench)
                              "Exploration missions for every planner x tuning x world x seed: runs.csv, coverage.csv, "
                              "summary.md and figures");
     cmd->add_option("--runs", args->runs, "Runs (seeds) per planner, tuning and world")
-        ->check(CLI::Range(1u, 1000000u))
+        ->transform(errt::cli::integerIn(1u, 1000000u))
         ->capture_default_str();
     cmd->add_option("--planners", args->planners, "Comma-separated planners: errt, nbvp, frontier")
         ->delimiter(',')
@@ -958,6 +962,7 @@ void errt::cli::registerBenchExplorationCommand(CLI::App &bench)
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--seed-base", args->seedBase, "Seed of the first run (seeds S .. S + runs - 1)")
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
     cmd->add_option("--shard", args->shard,
                     "Run only shard I of N: the runs whose index modulo N is I - 1 (join with `errt bench merge`)")

@@ -2,6 +2,7 @@
 
 #include "CliError.h"
 #include "Commands.h"
+#include "IntegerOption.h"
 #include "MissionOutputs.h"
 #include "MissionConfig.h"
 #include "WorldSource.h"
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -154,7 +156,9 @@ void errt::cli::registerExploreCommand(CLI::App &app)
     cmd->add_option("--start", args->start, "Start position X Y Z (default: the world's start)")->expected(3);
     cmd->add_option("--resolution", args->resolution,
                     "Grid the mission plans and simulates on [m] (default: the world's own)");
-    cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")->capture_default_str();
+    cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
+        ->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
     cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s]")->capture_default_str();
     cmd->add_option("--planner", args->planner,

@@ -1,6 +1,7 @@
 #include "PlannerOptions.h"
 
 #include "CliError.h"
+#include "IntegerOption.h"
 #include "PlannerConfig.h"
 
 #include <CLI/CLI.hpp>
@@ -12,13 +13,13 @@ void errt::cli::PlannerOptions::add(CLI::App &command, const std::string &iterat
                        "below override it");
     goalsOption_ = command.add_option("--goals", goals_, "n_goal: candidate goals")
                        ->capture_default_str()
-                       ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
+                       ->transform(integerIn(std::size_t{1}, std::size_t{10000}));
     iterationsOption_ = command.add_option("--iterations", iterations_, iterationsHelp)
                             ->capture_default_str()
-                            ->check(CLI::Range(1u, 100000000u));
+                            ->transform(integerIn(1u, 100000000u));
     seedOption_ = command.add_option("--seed", seed_, seedHelp)
                       ->capture_default_str()
-                      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
+                      ->transform(integerIn(std::uint64_t{1}, std::uint64_t{4294967295u}));
 }
 
 errt::ExplorationProblem::Parameters errt::cli::PlannerOptions::parameters() const

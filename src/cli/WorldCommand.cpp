@@ -2,6 +2,7 @@
 
 #include "CliError.h"
 #include "Commands.h"
+#include "IntegerOption.h"
 
 #include <errt/Exception.h>
 #include <errt/world/CaveGenerator.h>
@@ -14,6 +15,7 @@
 
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -199,7 +201,12 @@ void errt::cli::registerWorldCommand(CLI::App &app)
         "cave",
         "Procedural cave like the paper's evaluation environment: rooms, a larger void, narrow passages "
         "and hard-to-see nooks, all free space connected to the start (see docs/worlds.md)");
-    cave->add_option("--seed", caveArgs->seed, "Random seed; the same seed gives the same file")->capture_default_str();
+    // The counts' ranges are CaveOptions'; here only "an integer".
+    const CLI::Validator anyInt =
+        errt::cli::integerIn(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    cave->add_option("--seed", caveArgs->seed, "Random seed; the same seed gives the same file")
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
+        ->capture_default_str();
     cave->add_option("--out", caveArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")->required();
     cave->add_option("--preset", caveArgs->preset,
                      "paper: 27 x 27 x 4 m at 1 m (the paper's cave); large: 100 x 100 x 20 m at 0.5 m")
@@ -207,8 +214,10 @@ void errt::cli::registerWorldCommand(CLI::App &app)
         ->capture_default_str();
     cave->add_option("--size", caveArgs->size, "World box X Y Z in metres (multiples of the resolution)")->expected(3);
     caveArgs->resolutionOption = cave->add_option("--resolution", caveArgs->resolution, "Voxel edge in metres");
-    caveArgs->roomsOption = cave->add_option("--rooms", caveArgs->rooms, "Number of rooms (default: the preset's)");
-    caveArgs->nooksOption = cave->add_option("--nooks", caveArgs->nooks, "Number of nooks (default: the preset's)");
+    caveArgs->roomsOption =
+        cave->add_option("--rooms", caveArgs->rooms, "Number of rooms (default: the preset's)")->transform(anyInt);
+    caveArgs->nooksOption =
+        cave->add_option("--nooks", caveArgs->nooks, "Number of nooks (default: the preset's)")->transform(anyInt);
     cave->callback([caveArgs] { generateCave(*caveArgs); });
 
     auto infoArgs = std::make_shared<InfoArgs>();

@@ -108,7 +108,7 @@ namespace errt::detail
                 float value;
                 std::memcpy(&value, data_ + pos_, sizeof(float));
                 if (!std::isfinite(value))
-                    throw Exception("World::load: '" + name_ + "' is corrupt: non-finite occupancy value at byte " +
+                    throw Exception("'" + name_ + "' is corrupt: non-finite occupancy value at byte " +
                                     std::to_string(pos_));
                 const unsigned mask = data_[pos_ + sizeof(float)];
                 pos_ += sizeof(float) + 1;
@@ -129,21 +129,19 @@ namespace errt::detail
             void need(std::size_t n)
             {
                 if (size_ - pos_ < n)
-                    throw Exception("World::load: '" + name_ +
-                                    "' is truncated or corrupt: the tree data ends at byte " + std::to_string(size_) +
-                                    " after " + std::to_string(nodes_) + " of the " + std::to_string(announced_) +
-                                    " nodes its header announces");
+                    throw Exception("'" + name_ + "' is truncated or corrupt: the tree data ends at byte " +
+                                    std::to_string(size_) + " after " + std::to_string(nodes_) + " of the " +
+                                    std::to_string(announced_) + " nodes its header announces");
             }
             void addNode()
             {
                 if (++nodes_ > announced_)
-                    throw Exception("World::load: '" + name_ +
-                                    "' is corrupt: the tree data holds more nodes than the " +
+                    throw Exception("'" + name_ + "' is corrupt: the tree data holds more nodes than the " +
                                     std::to_string(announced_) + " its header announces");
             }
             void tooDeep() const
             {
-                throw Exception("World::load: '" + name_ + "' is corrupt: the tree is deeper than OctoMap's " +
+                throw Exception("'" + name_ + "' is corrupt: the tree is deeper than OctoMap's " +
                                 std::to_string(kTreeDepth) + " levels (at byte " + std::to_string(pos_) + ")");
             }
 
@@ -162,14 +160,14 @@ namespace errt::detail
         std::error_code ec;
         const fs::file_status status = fs::status(path, ec);
         if (status.type() == fs::file_type::not_found)
-            throw Exception("World::load: cannot open '" + path + "': no such file");
+            throw Exception("cannot open '" + path + "': no such file");
         if (ec)
-            throw Exception("World::load: cannot open '" + path + "': " + ec.message());
+            throw Exception("cannot open '" + path + "': " + ec.message());
         if (!fs::is_regular_file(status))
-            throw Exception("World::load: '" + path + "' is not a regular file");
+            throw Exception("'" + path + "' is not a regular file");
         std::ifstream in(path, std::ios::binary);
         if (!in)
-            throw Exception("World::load: cannot open '" + path + "': " + std::strerror(errno));
+            throw Exception("cannot open '" + path + "': " + std::strerror(errno));
         std::string bytes;
         try
         {
@@ -179,16 +177,16 @@ namespace errt::detail
         }
         catch (const std::bad_alloc &)
         {
-            throw Exception("World::load: '" + path + "' is too large to read into memory");
+            throw Exception("'" + path + "' is too large to read into memory");
         }
         if (in.bad())
-            throw Exception("World::load: error while reading '" + path + "'");
+            throw Exception("error while reading '" + path + "'");
         return parseOcTreeFile(bytes, path);
     }
 
     OcTreeFileContents parseOcTreeFile(const std::string &bytes, const std::string &name)
     {
-        const std::string where = "World::load: '" + name + "'";
+        const std::string where = "'" + name + "'";
         if (bytes.empty())
             throw Exception(where + " is empty (0 bytes), not an OctoMap file");
 
@@ -312,7 +310,7 @@ namespace errt::detail
             throw Exception(where + " holds an empty tree (no voxels)");
         const std::size_t end = validator.position();
         if (end != n)
-            OMPL_WARN("World::load: '%s': ignoring %zu bytes after the tree data", name.c_str(), n - end);
+            OMPL_WARN("OctoMap file '%s': ignoring %zu bytes after the tree data", name.c_str(), n - end);
 
         // The data is well formed: let OctoMap build the tree from it.
         out.tree = std::make_shared<octomap::OcTree>(resolution);

@@ -114,7 +114,15 @@ errt::World::World(std::shared_ptr<octomap::OcTree> tree, const Bounds &bounds, 
 
 errt::World errt::World::load(const std::string &path)
 {
-    detail::OcTreeFileContents file = detail::readOcTreeFile(path);
+    detail::OcTreeFileContents file;
+    try
+    {
+        file = detail::readOcTreeFile(path);
+    }
+    catch (const Exception &e)
+    {
+        throw Exception(std::string("World::load: ") + e.what());
+    }
     // Bounds: the metric bounding box of the known voxels.
     std::array<int, 3> lo{{detail::kKeyCount, detail::kKeyCount, detail::kKeyCount}}, hi{{-1, -1, -1}};
     detail::forEachLeaf(*file.tree, [&](const octomap::OcTreeNode &, const std::array<int, 3> &b, int size) {

@@ -55,7 +55,8 @@ namespace errt::test
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     }
 
-    /** Expect World::load(path) to throw errt::Exception whose message contains @p fragment. */
+    /** Expect World::load(path) to throw errt::Exception whose message starts with "World::load: " and contains
+     *  @p fragment. */
     inline void expectLoadError(const std::string &path, const std::string &fragment)
     {
         try
@@ -68,6 +69,9 @@ namespace errt::test
             const std::string what = e.what();
             EXPECT_NE(what.find(fragment), std::string::npos) << "message: " << what;
             EXPECT_EQ(what.find('\n'), std::string::npos) << "message spans lines: " << what;
+            // Named once: the reader shared with `errt plan --map` adds no prefix of its own.
+            EXPECT_EQ(what.rfind("World::load: ", 0), 0u) << "message: " << what;
+            EXPECT_EQ(what.find("World::load", 1), std::string::npos) << "message: " << what;
         }
     }
 
