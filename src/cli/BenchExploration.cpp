@@ -682,10 +682,26 @@ namespace
             errt::MissionOptions o;
             applyPlanner(planner, o);
         }
+        {
+            // The flags on their own, so that a bad value is blamed on its flag, not on a tuning file.
+            errt::MissionOptions o;
+            if (sweep.timeLimit)
+                o.timeLimit = *sweep.timeLimit;
+            const std::string timeError = o.validate();
+            require(timeError.empty(), "--time-limit: " + timeError);
+            if (sweep.planningCharge)
+                o.planningCharge = *sweep.planningCharge;
+            const std::string chargeError = o.validate();
+            require(chargeError.empty(), "--planning-charge: " + chargeError);
+        }
         for (const auto &tuning : sweep.tunings)
         {
             errt::MissionOptions o;
             errt::cli::loadMissionTuning(tuning, o);
+            // A sweep's planners are its --planners; a tuning that names another would be silently overridden.
+            require(o.planner.planner == errt::MissionOptions().planner.planner,
+                    "--tunings " + tuning + ": sets planner '" + errt::toString(o.planner.planner) +
+                        "'; a sweep takes its planners from --planners, so leave 'planner' out of its tunings");
             if (sweep.timeLimit)
                 o.timeLimit = *sweep.timeLimit;
             if (sweep.planningCharge)

@@ -16,6 +16,7 @@
 #include "BenchPlanning.h"
 
 #include "CliError.h"
+#include "IntegerOption.h"
 #include "PlannerOptions.h"
 #include "world/OcTreeFile.h"
 
@@ -178,15 +179,23 @@ namespace
         for (const YAML::Node &entry : list)
         {
             Snapshot s;
+            const std::string line = std::to_string(entry.Mark().line + 1);
+            const auto field = [&](const char *key) {
+                const YAML::Node n = entry[key];
+                errt::cli::require(n.IsDefined() && !n.IsNull(),
+                                   "--index: " + file + ":" + line + ": the snapshot has no '" + key +
+                                       "' (each needs name, file, explored, start, bounds)");
+                return n;
+            };
             try
             {
-                s.name = entry["name"].as<std::string>();
+                s.name = field("name").as<std::string>();
                 const std::string where = "--index: " + file + ": snapshot '" + s.name + "'";
-                const fs::path f = entry["file"].as<std::string>();
+                const fs::path f = field("file").as<std::string>();
                 s.file = (f.is_absolute() ? f : dir / f).string();
-                s.explored = entry["explored"].as<double>();
-                s.start = vector3(entry["start"], where + " start");
-                const YAML::Node b = entry["bounds"];
+                s.explored = field("explored").as<double>();
+                s.start = vector3(field("start"), where + " start");
+                const YAML::Node b = field("bounds");
                 errt::cli::require(b.IsSequence() && b.size() == 6, where + " bounds: expected 6 numbers");
                 s.bounds.min = Eigen::Vector3d(b[0].as<double>(), b[1].as<double>(), b[2].as<double>());
                 s.bounds.max = Eigen::Vector3d(b[3].as<double>(), b[4].as<double>(), b[5].as<double>());
@@ -194,8 +203,8 @@ namespace
             }
             catch (const YAML::Exception &e)
             {
-                throw errt::cli::CliError("--index: " + file + ": line " + std::to_string(e.mark.line + 1) + ": " +
-                                          e.msg);
+                throw errt::cli::CliError("--index: " + file + ":" +
+                                          (e.mark.line >= 0 ? std::to_string(e.mark.line + 1) : line) + ": " + e.msg);
             }
             out.push_back(s);
         }
@@ -484,7 +493,7 @@ void errt::cli::registerBenchPlanningCommand(CLI::App &bench)
         "planning", "OMPL Benchmark of ERRT, RRT*, the NBV-style planner and ERRT without NMPC on saved snapshots");
     cmd->add_option("--runs", args->runs, "Runs per planner and snapshot")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->transform(errt::cli::integerIn(1u, 1000000u));
     cmd->add_option("--time-limit", args->timeLimit, "Time limit of one run [s] (ERRT and RRT* stop at iter first)")
         ->capture_default_str();
     cmd->add_option("--snapshots", args->snapshots, "Snapshots by name, comma-separated (default: all in the index)")

@@ -41,7 +41,7 @@ target_include_directories(errt_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generate
 # matplotlib): found next to the sources in the build tree, or in share/errt/scripts once installed.
 install(PROGRAMS plot_mission.py plot_bench.py DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/scripts)
 target_compile_definitions(errt_cli PRIVATE ERRT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  ERRT_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/scripts")
+  ERRT_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/scripts" ERRT_VERSION="${PROJECT_VERSION}")
 
 # `errt bench planning` reads the exploration snapshots (benchmarks/data: index snapshots.yaml and the .bt maps) from
 # the source tree, or from share/errt/snapshots once installed.

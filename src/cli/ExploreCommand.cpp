@@ -40,6 +40,10 @@ namespace
         double planningCharge{-1.0};
         bool noPlots{false};
         bool quiet{false};
+        // Given on the command line (they win over the tuning file's values).
+        CLI::Option *timeLimitOption{nullptr};
+        CLI::Option *plannerOption{nullptr};
+        CLI::Option *planningChargeOption{nullptr};
     };
 
     std::string defaultOut(const ExploreArgs &args)
@@ -55,6 +59,18 @@ namespace
                std::to_string(args.seed);
     }
 
+    std::string fixed1(double value)
+    {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(1) << value;
+        return s.str();
+    }
+
+    bool given(const CLI::Option *option)
+    {
+        return option != nullptr && option->count() > 0;
+    }
+
     void explore(const ExploreArgs &args)
     {
         // NaN passes CLI::NonNegativeNumber, and its message prints DBL_MAX in full: checked here instead.
@@ -65,18 +81,35 @@ namespace
         if (!args.start.empty())
             start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);
         const errt::World world = errt::cli::loadWorld(args.world, args.resolution, start);
+        errt::cli::require(start || world.start(),
+                           "--world " + args.world + " has no start of its own: give one with --start X Y Z");
 
         errt::MissionOptions options;
         errt::cli::loadMissionTuning(args.tuning, options);
-        options.start = start;
-        errt::cli::require(errt::plannerFromString(args.planner, options.planner.planner) &&
-                               options.planner.planner != errt::ExplorationPlanner::RRTstar,
-                           "--planner: expected errt, nbvp or frontier, got '" + args.planner + "'");
+        // The flags win over the tuning file; what the file sets and no flag overrides is kept.
+        if (given(args.plannerOption))
+            errt::cli::require(errt::plannerFromString(args.planner, options.planner.planner) &&
+                                   options.planner.planner != errt::ExplorationPlanner::RRTstar,
+                               "--planner: expected errt, nbvp or frontier, got '" + args.planner + "'");
+        else
+            errt::cli::require(
+                options.planner.planner != errt::ExplorationPlanner::RRTstar,
+                "--tuning " + args.tuning + ": planner 'rrtstar' cannot fly a mission (errt, nbvp or frontier can)");
         options.seed = args.seed;
-        options.timeLimit = args.timeLimit;
-        options.planningCharge = args.planningCharge;
-        const std::string error = options.validate();
-        errt::cli::require(error.empty(), error);
+        std::string error = options.validate();
+        errt::cli::require(error.empty(), "--tuning " + args.tuning + ": " + error);
+        options.start = start;
+        error = options.validate();
+        errt::cli::require(error.empty(), "--start: " + error);
+        const auto override = [&](const CLI::Option *flag, double value, double &target) {
+            if (!given(flag))
+                return;
+            target = value;
+            error = options.validate();
+            errt::cli::require(error.empty(), flag->get_name() + ": " + error);
+        };
+        override(args.timeLimitOption, args.timeLimit, options.timeLimit);
+        override(args.planningChargeOption, args.planningCharge, options.planningCharge);
 
         std::optional<errt::ExplorationMission> mission;
         try
@@ -85,9 +118,13 @@ namespace
         }
         catch (const errt::Exception &e)
         {
-            throw errt::cli::CliError(e.what());
+            std::string message = e.what();
+            if (!start && message.find("start") != std::string::npos)
+                message += " (the world's own start; give another with --start X Y Z)";
+            throw errt::cli::CliError(message);
         }
         const std::string out = args.out.empty() ? defaultOut(args) : args.out;
+        errt::cli::createOutputFolder(out);  // before the mission, not after it
         const bool tty = isatty(fileno(stderr)) != 0;
         if (!args.quiet)
             std::cerr << "errt explore: " << world.description() << ", " << mission->discoverable().size()
@@ -114,10 +151,10 @@ namespace
         extra["world_description"] = world.description();
         extra["resolution_m"] = world.resolution();
         extra["start"] = {mission->start().x(), mission->start().y(), mission->start().z()};
-        extra["planner"] = args.planner;
+        extra["planner"] = errt::toString(options.planner.planner);
         extra["tuning"] = args.tuning;
         extra["seed"] = args.seed;
-        extra["time_limit_s"] = args.timeLimit;
+        extra["time_limit_s"] = options.timeLimit;
         errt::cli::writeMissionOutputs(out, *mission, summary, extra);
         std::string plotError;
         if (!args.noPlots)
@@ -127,9 +164,12 @@ namespace
                   << summary.message << "\n"
                   << "coverage " << 100.0 * summary.coverageFinal << " % of " << summary.discoverableVoxels
                   << " discoverable voxels; mission " << summary.missionTime << " s (flight " << summary.flightTime
-                  << " s, planning " << summary.planningTime << " s in " << summary.planningCalls << " calls, p50 "
-                  << std::setprecision(3) << summary.planningTimeP50 << " s); distance " << std::setprecision(1)
-                  << summary.distance << " m\n";
+                  << " s, planning " << summary.planningTime << " s"
+                  << (options.planningCharge >= 0.0
+                          ? " measured, " + fixed1(summary.chargedPlanningTime) + " s charged,"
+                          : std::string())
+                  << " in " << summary.planningCalls << " calls, p50 " << std::setprecision(3)
+                  << summary.planningTimeP50 << " s); distance " << std::setprecision(1) << summary.distance << " m\n";
         const auto figure = [](double v, const char *unit) {
             std::ostringstream s;
             if (std::isfinite(v))
@@ -160,14 +200,15 @@ void errt::cli::registerExploreCommand(CLI::App &app)
         ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
-    cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s]")->capture_default_str();
-    cmd->add_option("--planner", args->planner,
-                    "Planner: errt, nbvp (next-best-view baseline) or frontier (frontier + RRT*)")
-        ->capture_default_str();
+    args->timeLimitOption =
+        cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s] (default: the tuning's, 1200 s)");
+    args->plannerOption = cmd->add_option("--planner", args->planner,
+                                          "Planner: errt, nbvp (next-best-view baseline) or frontier (frontier + "
+                                          "RRT*) (default: the tuning's, errt)");
     cmd->add_option("--out", args->out, "Output folder (default: results/explore-<world>-<tuning>-seed<S>)");
-    cmd->add_option("--planning-charge", args->planningCharge,
-                    "Planning seconds charged to the mission clock per call (negative = measured)")
-        ->capture_default_str();
+    args->planningChargeOption = cmd->add_option(
+        "--planning-charge", args->planningCharge,
+        "Planning seconds charged to the mission clock per call (negative = measured; default: the tuning's, -1)");
     cmd->add_flag("--no-plots", args->noPlots, "Do not draw the pictures");
     cmd->add_flag("--quiet", args->quiet, "No progress line");
     cmd->callback([args] { explore(*args); });

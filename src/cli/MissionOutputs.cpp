@@ -117,14 +117,19 @@ nlohmann::json errt::cli::summaryJson(const MissionSummary &s)
     return j;
 }
 
+void errt::cli::createOutputFolder(const std::string &dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+        throw CliError("cannot create the output folder " + dir + ": " + ec.message());
+}
+
 void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMission &mission,
                                     const MissionSummary &summary, const nlohmann::json &extra)
 {
     namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec)
-        throw CliError("cannot create the output folder " + dir + ": " + ec.message());
+    createOutputFolder(dir);
     const fs::path root(dir);
     const MissionLog &log = mission.log();
 

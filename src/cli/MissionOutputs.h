@@ -13,6 +13,9 @@ namespace errt::cli
     /** @brief The summary as the JSON object of summary.json (NaN figures are null). */
     nlohmann::json summaryJson(const MissionSummary &summary);
 
+    /** @brief Create @p dir (and its parents) if needed. @throws CliError when it cannot be created. */
+    void createOutputFolder(const std::string &dir);
+
     /**
      * @brief Write a finished mission's files into @p dir (created if needed): summary.json, coverage.csv,
      * trajectory.csv, plans.csv, candidates.csv, map_topdown.csv and final_map.bt. @p extra is merged into

@@ -17,14 +17,10 @@ namespace
     using errt::cli::yamlVector;
     using errt::cli::yamlWhere;
 
-    /** A positive integer that fits an unsigned int, else CliError naming @p key (@p what: what it is). */
-    unsigned int positive(const std::string &source, const std::string &key, const YAML::Node &node,
-                          const std::string &what)
+    /** A positive integer that fits an unsigned int, else CliError naming @p key. */
+    unsigned int positive(const std::string &source, const std::string &key, const YAML::Node &node)
     {
-        const unsigned long long v = yamlInteger(source, key, node, std::numeric_limits<unsigned int>::max());
-        if (v < 1)
-            throw CliError(yamlWhere(source, key, node) + ": " + what + " must be >= 1, got " + std::to_string(v));
-        return static_cast<unsigned int>(v);
+        return static_cast<unsigned int>(yamlInteger(source, key, node, std::numeric_limits<unsigned int>::max(), 1));
     }
 }  // namespace
 
@@ -41,10 +37,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
          [&](const YAML::Node &n) { o.acceptableTolerance = yamlNumber(s, "solver.acceptable_tolerance", n); }},
         {"constraint_tolerance",
          [&](const YAML::Node &n) { o.constraintTolerance = yamlNumber(s, "solver.constraint_tolerance", n); }},
-        {"max_iterations",
-         [&](const YAML::Node &n) {
-             o.maxIterations = positive(s, "solver.max_iterations", n, "the iteration limit");
-         }},
+        {"max_iterations", [&](const YAML::Node &n) { o.maxIterations = positive(s, "solver.max_iterations", n); }},
         {"hessian",
          [&](const YAML::Node &n) {
              const std::string v = yamlChoice(s, "solver.hessian", n, {"exact", "gauss-newton", "limited-memory"});
@@ -92,7 +85,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
     };
 
     const errt::cli::YamlHandlers top{
-        {"n_p", [&](const YAML::Node &n) { o.horizon = positive(s, "n_p", n, "the horizon"); }},
+        {"n_p", [&](const YAML::Node &n) { o.horizon = positive(s, "n_p", n); }},
         {"Ts", [&](const YAML::Node &n) { o.sampleTime = yamlNumber(s, "Ts", n); }},
         {"Q_x", [&](const YAML::Node &n) { o.stateWeights = yamlVector(s, "Q_x", n, 8); }},
         {"Q_u", [&](const YAML::Node &n) { o.inputWeights = yamlVector(s, "Q_u", n, 3); }},

@@ -41,7 +41,7 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
     // Each handler sets one member; the key's value is then checked by the whole validate() (the other members
     // are valid, so a failure is this key's).
     std::map<std::string, Handler> handlers{
-        {"n_goal", [&](const YAML::Node &n) { p.nGoal = yamlInteger(s, "n_goal", n, 1u << 30); }},
+        {"n_goal", [&](const YAML::Node &n) { p.nGoal = yamlInteger(s, "n_goal", n, 1u << 30, 1); }},
         {"r_s", [&](const YAML::Node &n) { p.rS = yamlNumber(s, "r_s", n); }},
         {"theta_s", [&](const YAML::Node &n) { p.thetaS = yamlNumber(s, "theta_s", n) * kPi / 180.0; }},
         {"l_s", [&](const YAML::Node &n) { p.lS = yamlNumber(s, "l_s", n); }},
@@ -52,19 +52,19 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
         {"Q_du", [&](const YAML::Node &n) { p.qDu = yamlVector3(s, "Q_du", n); }},
         {"iter",
          [&](const YAML::Node &n) {
-             p.iter = static_cast<unsigned int>(yamlInteger(s, "iter", n, std::numeric_limits<unsigned int>::max()));
+             p.iter = static_cast<unsigned int>(yamlInteger(s, "iter", n, std::numeric_limits<unsigned int>::max(), 1));
          }},
         {"g_res", [&](const YAML::Node &n) { p.gRes = yamlNumber(s, "g_res", n); }},
         {"n_p",
          [&](const YAML::Node &n) {
-             p.nP = static_cast<unsigned int>(yamlInteger(s, "n_p", n, std::numeric_limits<unsigned int>::max()));
+             p.nP = static_cast<unsigned int>(yamlInteger(s, "n_p", n, std::numeric_limits<unsigned int>::max(), 1));
          }},
         {"range", [&](const YAML::Node &n) { p.range = yamlNumber(s, "range", n); }},
         {"goal_radius", [&](const YAML::Node &n) { p.goalRadius = yamlNumber(s, "goal_radius", n); }},
         {"interpolation_spacing",
          [&](const YAML::Node &n) { p.interpolationSpacing = yamlNumber(s, "interpolation_spacing", n); }},
         {"robot_radius", [&](const YAML::Node &n) { p.robotRadius = yamlNumber(s, "robot_radius", n); }},
-        {"seed", [&](const YAML::Node &n) { p.seed = yamlInteger(s, "seed", n, 0xffffffffULL); }},
+        {"seed", [&](const YAML::Node &n) { p.seed = yamlInteger(s, "seed", n, 0xffffffffULL, 1); }},
         {"pruning", [&](const YAML::Node &n) { p.pruning = yamlBoolean(s, "pruning", n); }},
         {"local_box", [&](const YAML::Node &n) { p.localBox = yamlBoolean(s, "local_box", n); }},
         {"local_box_half_extent",

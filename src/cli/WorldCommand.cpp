@@ -241,8 +241,10 @@ void errt::cli::registerWorldCommand(CLI::App &app)
     importCmd->add_option("--scale", importArgs->scale, "Factor from the file's units to metres, e.g. 0.001 for mm")
         ->capture_default_str();
     importCmd->add_option("--padding", importArgs->padding, "Voxels added around the mesh's bounding box")
+        ->transform(anyInt)
         ->capture_default_str();
     importCmd->add_option("--max-voxels", importArgs->maxVoxels, "Largest grid the import may allocate")
+        ->transform(errt::cli::integerIn(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();
     importCmd->add_option("--out", importArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")
         ->required();

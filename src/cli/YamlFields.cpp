@@ -89,7 +89,7 @@ double errt::cli::yamlNumber(const std::string &source, const std::string &key, 
 }
 
 unsigned long long errt::cli::yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
-                                          unsigned long long max)
+                                          unsigned long long max, unsigned long long min)
 {
     if (!node.IsScalar())
         throw CliError(yamlWhere(source, key, node) + ": expected an integer");
@@ -102,9 +102,13 @@ unsigned long long errt::cli::yamlInteger(const std::string &source, const std::
     {
         throw CliError(yamlWhere(source, key, node) + ": expected an integer, got '" + node.Scalar() + "'");
     }
-    if (value < 0 || static_cast<unsigned long long>(value) > max)
-        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() + " is out of range [0, " +
-                       std::to_string(max) + "]");
+    // Only what the type can hold is checked here; the parameter's own range is checked where it is used.
+    if (value < 0 || static_cast<unsigned long long>(value) < min)
+        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() +
+                       " is too small; expected an integer >= " + std::to_string(min));
+    if (static_cast<unsigned long long>(value) > max)
+        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() + " is too large (at most " +
+                       std::to_string(max) + ")");
     return static_cast<unsigned long long>(value);
 }
 

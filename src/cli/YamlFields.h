@@ -19,9 +19,10 @@ namespace errt::cli
                                const std::vector<std::string> &known);
     /** @brief A finite number, else CliError naming @p key. */
     double yamlNumber(const std::string &source, const std::string &key, const YAML::Node &node);
-    /** @brief A non-negative integer <= @p max, else CliError naming @p key. */
+    /** @brief An integer in [@p min, @p max], else CliError naming @p key (the parameter's own range may be checked
+     *  later, where it is used). */
     unsigned long long yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
-                                   unsigned long long max);
+                                   unsigned long long max, unsigned long long min = 0);
     /** @brief true or false, else CliError naming @p key. */
     bool yamlBoolean(const std::string &source, const std::string &key, const YAML::Node &node);
     /** @brief A list of 3 numbers, or one number for all three, else CliError naming @p key. */

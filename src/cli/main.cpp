@@ -8,6 +8,31 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
+
+namespace
+{
+    /** "unknown command 'foo' for 'errt world'; expected one of: ..." when the deepest command parsed has
+     *  subcommands and the first argument it did not take is not an option; empty otherwise. */
+    std::string unknownCommand(const CLI::App &app)
+    {
+        const CLI::App *deepest = &app;
+        std::string path = "errt";
+        while (!deepest->get_subcommands().empty())
+        {
+            deepest = deepest->get_subcommands().front();
+            path += " " + deepest->get_name();
+        }
+        const std::vector<std::string> rest = deepest->remaining();
+        const auto commands = deepest->get_subcommands([](const CLI::App *) { return true; });
+        if (rest.empty() || commands.empty() || rest.front().empty() || rest.front()[0] == '-')
+            return {};
+        std::string names;
+        for (const CLI::App *c : commands)
+            names += (names.empty() ? "" : ", ") + c->get_name();
+        return "unknown command '" + rest.front() + "' for '" + path + "'; expected one of: " + names;
+    }
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -15,6 +40,7 @@ int main(int argc, char **argv)
     CLI::App app{"errt: Exploration-RRT planning, missions and benchmarks"};
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Show help for every subcommand");
+    app.set_version_flag("--version", std::string("errt ") + ERRT_VERSION);
     errt::cli::registerWorldCommand(app);
     errt::cli::registerNmpcCommand(app);
     errt::cli::registerPlanCommand(app);
@@ -33,9 +59,15 @@ int main(int argc, char **argv)
     {
         return app.exit(e);
     }
+    catch (const CLI::CallForVersion &e)
+    {
+        return app.exit(e);
+    }
     catch (const CLI::ParseError &e)
     {
-        std::cerr << "errt: error: " << e.what() << " (see --help)" << std::endl;
+        const std::string unknown = unknownCommand(app);
+        std::cerr << "errt: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << " (see --help)"
+                  << std::endl;
         return 2;
     }
     catch (const errt::cli::CliError &e)

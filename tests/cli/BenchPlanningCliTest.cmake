@@ -148,6 +148,12 @@ elseif(CASE STREQUAL "bad_input")
   run("--planners: unknown planner 'prm'" bench planning --planners errt,prm --out "${WORK}/out")
   run("--time-limit must be a positive" bench planning --time-limit 0 --out "${WORK}/out")
   run("--index: cannot read '.*nosuch.yaml'" bench planning --index "${WORK}/nosuch.yaml" --out "${WORK}/out")
+  # An entry without a field: its line and the field, not yaml-cpp's "invalid node".
+  file(WRITE "${WORK}/idx.yaml" "snapshots:\n  - name: a\n    file: a.bt\n    start: [1, 1, 1]\n"
+             "    bounds: [0, 0, 0, 2, 2, 2]\n")
+  run("--index: .*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
+      --out "${WORK}/out")
+  run("--runs: Value 0 not in range 1 to 1000000 " bench planning --runs 0 --out "${WORK}/out")
 else()
   message(FATAL_ERROR "unknown case '${CASE}'")
 endif()

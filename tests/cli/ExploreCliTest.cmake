@@ -88,6 +88,38 @@ elseif(CASE STREQUAL "bad_lateral_speed")
   file(WRITE "${WORK}/t.yaml" "iter: 300\nmission:\n  max_in_flight_lateral_speed: -1\n")
   run(".*max_in_flight_lateral_speed.*finite and > 0" explore --world "${WORLD}" --tuning "${WORK}/t.yaml"
       --out "${WORK}/x")
+elseif(CASE STREQUAL "tuning_mission_keys")
+  # The tuning's time limit, planning charge and planner are used; the flags win over them.
+  file(WRITE "${WORK}/t.yaml" "n_goal: 10\niter: 400\nn_p: 20\nplanner: frontier\nmission:\n  time_limit: 4\n"
+             "  planning_charge: 0.5\n")
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/t.yaml" --quiet --no-plots --out "${WORK}/file")
+  file(READ "${WORK}/file/summary.json" summary)
+  string(JSON limit GET "${summary}" time_limit_s)
+  string(JSON planner GET "${summary}" planner)
+  string(JSON calls GET "${summary}" planning_calls)
+  string(JSON mission GET "${summary}" mission_time_s)
+  math(EXPR whole "${calls} * 5 / 10")  # 0.5 s charged per call
+  math(EXPR tenths "${calls} * 5 % 10")
+  if(NOT limit EQUAL 4 OR NOT planner STREQUAL "frontier" OR calls LESS 1 OR mission GREATER 5)
+    message(FATAL_ERROR "the tuning's mission keys were not used: limit ${limit}, planner ${planner}, calls ${calls}, "
+                        "mission ${mission} s")
+  endif()
+  expect_match("${OUT}" "planning [0-9.]+ s measured, ${whole}\\.${tenths} s charged, in ${calls} calls")
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/t.yaml" --time-limit 2 --planner errt --planning-charge 0.1
+      --quiet --no-plots --out "${WORK}/flags")
+  file(READ "${WORK}/flags/summary.json" summary)
+  string(JSON limit GET "${summary}" time_limit_s)
+  string(JSON planner GET "${summary}" planner)
+  string(JSON mission GET "${summary}" mission_time_s)
+  if(NOT limit EQUAL 2 OR NOT planner STREQUAL "errt" OR mission GREATER 3)
+    message(FATAL_ERROR "the flags did not win: limit ${limit}, planner ${planner}, mission ${mission} s")
+  endif()
+  file(WRITE "${WORK}/rrt.yaml" "planner: rrtstar\n")
+  run("--tuning .*rrt.yaml: planner 'rrtstar' cannot fly a mission" explore --world "${WORLD}"
+      --tuning "${WORK}/rrt.yaml" --out "${WORK}/x")
+  # A bad output folder is found before the mission, not after it.
+  file(WRITE "${WORK}/plain_file" "")
+  run("cannot create the output folder" explore --world "${WORLD}" ${FAST} --out "${WORK}/plain_file/sub")
 elseif(CASE STREQUAL "bad_tuning")
   run(".*no_such_tuning" explore --world "${WORLD}" --tuning no_such_tuning --out "${WORK}/x")
 else()

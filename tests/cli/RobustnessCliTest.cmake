@@ -67,6 +67,10 @@ elseif(CASE STREQUAL "bad_integers")
   if(EXISTS "${WORK}/x" OR EXISTS "${WORK}/c.bt")
     message(FATAL_ERROR "a bad integer still wrote output")
   endif()
+  run("unknown command 'foo' for 'errt'; expected one of: world, nmpc, plan, explore, bench" foo)
+  run("unknown command 'foo' for 'errt world'; expected one of: generate, info, import" world foo)
+  run(ok --version)
+  expect_match("${OUT}" "^errt [0-9]+\\.[0-9]+\\.[0-9]+")
   # Leading zeros are decimal (CLI11 alone reads 010 as octal 8).
   run(ok plan --map "${MAP}" --start ${START} --goals 010 --iterations 100 --json)
   string(JSON goals LENGTH "${OUT}" candidates)
@@ -114,7 +118,7 @@ elseif(CASE STREQUAL "plan_determinism")
   endif()
 elseif(CASE STREQUAL "explore_nonfinite_start")
   foreach(x nan inf -inf)
-    run("MissionOptions: 'start' is not finite" explore --world "${WORLD}" --start ${x} 2.5 1.5 ${FAST}
+    run("--start: MissionOptions: 'start' is not finite" explore --world "${WORLD}" --start ${x} 2.5 1.5 ${FAST}
         --out "${WORK}/x")
   endforeach()
 elseif(CASE STREQUAL "explore_bad_resolution")
@@ -127,7 +131,7 @@ elseif(CASE STREQUAL "explore_bad_resolution")
   endif()
 elseif(CASE STREQUAL "explore_bad_time_limit")
   foreach(t 0 -5 nan inf)
-    run("MissionOptions: 'time_limit' is ${t}; it must be finite and > 0" explore --world "${WORLD}"
+    run("--time-limit: MissionOptions: 'time_limit' is ${t}; it must be finite and > 0" explore --world "${WORLD}"
         --time-limit ${t} ${FAST} --out "${WORK}/x")
   endforeach()
 elseif(CASE STREQUAL "explore_unknown_planner")
@@ -160,7 +164,7 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/horizon.yaml" "n_p: 0\n")
   file(WRITE "${WORK}/ts.yaml" "Ts: -0.5\n")
   run(".*key.yaml:1: key 'n_pp' is unknown" nmpc --path "${WORK}/line.csv" --config "${WORK}/key.yaml")
-  run(".*horizon.yaml:1: key 'n_p': the horizon must be >= 1, got 0" nmpc --path "${WORK}/line.csv"
+  run(".*horizon.yaml:1: key 'n_p': 0 is too small; expected an integer >= 1" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/horizon.yaml")
   run(".*ts.yaml: sampling time Ts must be > 0, got -0.5" nmpc --path "${WORK}/line.csv" --config "${WORK}/ts.yaml")
   run("cannot read config file '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
@@ -193,7 +197,7 @@ elseif(CASE STREQUAL "bench_bad_input")
   set(SWEEP bench exploration --worlds "${WORLD}" --tunings "${DATA}/mission_fast.yaml" --quiet --no-plots)
   run("--runs: Value 0 not in range 1 to 1000000" ${SWEEP} --runs 0 --out "${WORK}/x")
   foreach(t 0 -1 nan)
-    run("--tunings .*mission_fast.yaml: MissionOptions: 'time_limit' is ${t}; it must be finite and > 0" ${SWEEP}
+    run("--time-limit: MissionOptions: 'time_limit' is ${t}; it must be finite and > 0" ${SWEEP}
         --time-limit ${t} --out "${WORK}/x")
   endforeach()
   run("--planners: unknown planner 'foo'" ${SWEEP} --planners foo --out "${WORK}/x")
