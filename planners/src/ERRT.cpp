@@ -115,7 +115,7 @@ void errt::ERRT::declareVectorParam(const std::string &name, Eigen::Vector3d Exp
     params_[name].setRangeSuggestion(range);
 }
 
-errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si)
+errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed_(rng_.getLocalSeed())
 {
     setName("ERRT");
     bestCostProgress_.store(std::numeric_limits<double>::quiet_NaN());
@@ -314,9 +314,16 @@ void errt::ERRT::warnIfWeightsDiffer() const
         p.kD, p.kNu, p.kA);
 }
 
+void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
+{
+    localSeed_ = seed;
+    rng_.setLocalSeed(seed);
+}
+
 void errt::ERRT::clear()
 {
     og::RRTstar::clear();
+    rng_.setLocalSeed(localSeed_);
     // A cleared planner starts the goal bias at the region's first goal again, so a re-solve with the same seeds
     // replays the same tree.
     if (pdef_)

@@ -8,6 +8,7 @@
 #include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/TrajectoryImprover.h>
 #include <errt/planners/FrontierSelector.h>
 #include <errt/planners/NBVPlanner.h>
 #include <errt/planners/SeededRRTstar.h>
@@ -41,32 +42,6 @@ namespace
     double secondsSince(const ompl::time::point &start)
     {
         return ompl::time::seconds(ompl::time::now() - start);
-    }
-
-    /** The path's points at most @p spacing apart: for each segment a -> b, a + j spacing (strictly before b), b. */
-    std::shared_ptr<og::PathGeometric> interpolated(const og::PathGeometric &path, double spacing)
-    {
-        const ob::SpaceInformationPtr &si = path.getSpaceInformation();
-        auto out = std::make_shared<og::PathGeometric>(si);
-        if (path.getStateCount() == 0)
-            return out;
-        out->append(path.getState(0));
-        ob::State *tmp = si->allocState();
-        for (std::size_t k = 1; k < path.getStateCount(); ++k)
-        {
-            const ob::State *a = path.getState(k - 1), *b = path.getState(k);
-            const double d = si->distance(a, b);
-            if (d == 0.0)
-                continue;  // a repeated state adds no point
-            for (unsigned int j = 1; j * spacing < d; ++j)
-            {
-                si->getStateSpace()->interpolate(a, b, j * spacing / d, tmp);
-                out->append(tmp);
-            }
-            out->append(b);
-        }
-        si->freeState(tmp);
-        return out;
     }
 
     /** Points from @p a to @p b at most @p spacing apart (both ends included). */
@@ -428,7 +403,10 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
                 c.reached = true;
                 c.treePath = std::make_shared<og::PathGeometric>(*solution);
                 c.treeCost = solution->length();
-                c.path = interpolated(*solution, parameters.interpolationSpacing);
+                // The improver's interpolation, so that both planners' candidates are sampled alike.
+                c.path = std::make_shared<og::PathGeometric>(
+                    errt::TrajectoryImprover(si, parameters.interpolationSpacing)
+                        .interpolate({solution->getStates().begin(), solution->getStates().end()}));
                 c.length = c.path->length();
             }
         }

@@ -69,6 +69,8 @@ og::PathGeometric errt::TrajectoryImprover::interpolate(const std::vector<const 
     for (std::size_t k = 0; k + 1 < path.size(); ++k)
     {
         const double len = si_->distance(path[k], path[k + 1]);
+        if (len == 0.0)
+            continue;  // a repeated state adds no point
         // Points at j * spacing for j = 1 .. while strictly before the segment end (with a small tolerance so
         // that a point does not land a rounding error away from the end).
         for (int j = 1; j * spacing_ < len - 1e-9 * std::max(1.0, len); ++j)

@@ -487,6 +487,33 @@ TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
     EXPECT_DOUBLE_EQ(e.total, e.lowerBound + p.kA * e.actuation);
 }
 
+TEST(ExplorationProblem, RRTstarBaselinePathsAreInterpolatedAsERRTsAndRepeatable)
+{
+    // Tree edges that are whole multiples of the spacing once gave the baseline a point a rounding error from the
+    // next one (a zero-length segment; seeds 1-4 and 6 had one to three).
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    {
+        auto p = testParameters(4);
+        p.planner = errt::ExplorationProblem::Planner::RRTstar;
+        p.seed = seed;
+        const auto state = errt::ExplorationProblem::uavState(cave.start);
+        const auto r = problem.solve(cave.known, cave.world->bounds(), state, p);
+        ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << "seed " << seed << ": " << r.message;
+        ASSERT_GE(r.path.size(), 2u);
+        for (std::size_t k = 1; k < r.path.size(); ++k)
+        {
+            const double step = (r.path[k] - r.path[k - 1]).norm();
+            EXPECT_GT(step, 1e-6) << "seed " << seed << ", point " << k;
+            EXPECT_LE(step, p.interpolationSpacing * (1.0 + 1e-9)) << "seed " << seed << ", point " << k;
+        }
+        const auto again = problem.solve(cave.known, cave.world->bounds(), state, p);
+        EXPECT_EQ(again.path, r.path) << "seed " << seed;
+        EXPECT_EQ(again.selected, r.selected) << "seed " << seed;
+    }
+}
+
 TEST(ExplorationProblem, ShippedMapIsThePaperCave)
 {
     // tests/data/cave1_known30.bt (used by the `errt plan` tests) is exactly this map; set

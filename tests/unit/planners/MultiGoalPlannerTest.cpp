@@ -374,6 +374,45 @@ TEST(ERRTMultiGoal, ClearRestartsTheGoalSamplingAtTheFirstGoal)
     map.si->freeState(sample);
 }
 
+TEST(ERRTMultiGoal, ClearReplaysTheTreeWithASeededSampler)
+{
+    ompl::RNG::setSeed(5);
+    Map map;
+    // A state sampler that starts from the same seed whenever the planner allocates one.
+    class SeededSampler : public ob::RealVectorStateSampler
+    {
+    public:
+        explicit SeededSampler(const ob::StateSpace *space) : ob::RealVectorStateSampler(space)
+        {
+            rng_.setLocalSeed(11);
+        }
+    };
+    map.si->getStateSpace()->setStateSamplerAllocator(
+        [](const ob::StateSpace *space) { return std::make_shared<SeededSampler>(space); });
+    map.addDefaultGoals();
+    auto planner = makePlanner(map, 400);  // no setLocalSeed: the goal bias keeps the seed drawn at construction
+    ASSERT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto first = flatten(planner->getCandidates(), map.si);
+    ASSERT_GT(planner->getGoalsReached(), 2u);
+    for (int k = 0; k < 2; ++k)
+    {
+        planner->clear();
+        map.pdef->clearSolutionPaths();
+        ASSERT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(flatten(planner->getCandidates(), map.si), first) << "re-solve " << k + 1 << " after clear()";
+    }
+    // setLocalSeed() is what clear() restores from then on.
+    planner->setLocalSeed(99);
+    planner->clear();
+    map.pdef->clearSolutionPaths();
+    planner->ob::Planner::solve(10.0);
+    const auto reseeded = flatten(planner->getCandidates(), map.si);
+    planner->clear();
+    map.pdef->clearSolutionPaths();
+    planner->ob::Planner::solve(10.0);
+    EXPECT_EQ(flatten(planner->getCandidates(), map.si), reseeded);
+}
+
 TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
 {
     ompl::RNG::setSeed(7);

@@ -96,14 +96,19 @@ namespace errt
          * @brief Seed the planner's own random choices (goal bias) with @p seed instead of a seed drawn from OMPL's
          * process-wide sequence; give the space a seeded state sampler too for a fully reproducible tree.
          */
-        void setLocalSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
+        void setLocalSeed(std::uint_fast32_t seed);
 
         using ompl::base::Planner::solve;
 
         /** @brief Grow the tree for at most `iterations` iterations or until @p ptc, then extract and select. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
 
-        /** @brief Clear the tree and all per-goal results; a MultiGoalRegion goal samples from its first goal again. */
+        /**
+         * @brief Clear the tree and all per-goal results. The goal bias restarts from its seed (the last
+         * setLocalSeed(), else the one drawn at construction) and a MultiGoalRegion goal samples from its first goal
+         * again, so a re-solve replays the tree when the space's state sampler is seeded too (as
+         * errt::ExplorationProblem's is).
+         */
         void clear() override;
 
         /**
@@ -181,6 +186,7 @@ namespace errt
                                 const std::string &range);
 
         ExplorationParameters exploration_;
+        std::uint_fast32_t localSeed_;  ///< the goal bias's seed, restored by clear()
         TerminableEvaluator evaluator_;
         std::vector<Candidate> candidates_;
         std::vector<const Motion *> candidateMotions_;
