@@ -261,14 +261,18 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
     });
     double best = std::numeric_limits<double>::infinity();
     bool solvedAny = false;
+    // Without pruning (the `pruning` parameter off) every candidate is solved; with it, a candidate whose bound
+    // exceeds the best total so far cannot win and keeps cost +infinity.
+    const auto canWin = [&](std::size_t i) { return !exploration_.pruning || terms[i].lowerBound() <= best; };
     for (std::size_t k = 0; k < order.size(); ++k)
     {
         const std::size_t i = order[k];
-        if (terms[i].lowerBound() > best)
+        if (!canWin(i))
             break;
         if (solvedAny && ptc())
         {
-            for (std::size_t r = k; r < order.size(); ++r)
+            // Interrupted: the candidates that could still have won; the others stay pruned.
+            for (std::size_t r = k; r < order.size() && canWin(order[r]); ++r)
             {
                 candidates[order[r]].cost = nan;
                 candidates[order[r]].interrupted = true;

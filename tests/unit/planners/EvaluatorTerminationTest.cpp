@@ -82,12 +82,50 @@ TEST(ExplorationProblem, HonoursTheTerminationConditionInTheTreeAndInTheNmpcStag
     EXPECT_EQ(t.outcome, errt::ExplorationProblem::Outcome::Selected) << t.message;
     EXPECT_LT(t.times.total, 5.0);  // generous: ignoring the condition takes minutes
 
-    // NMPC stage: without pruning every candidate with gain is solved; an expired condition stops after a round.
+    // NMPC stage, with pruning (the default): a condition that fires in the middle of the NMPC stage. The number of
+    // times a call asks its condition is deterministic (one per tree iteration, one per improved candidate, one per
+    // round of solves), so a first call counts them and the second one fires a few checks before the end.
     p.iter = 1500;
-    p.pruning = false;
-    const auto full = problem.solve(known, world.bounds(), x0, p);
-    const auto cut = problem.solve(known, world.bounds(), x0, p, ob::PlannerTerminationCondition([] { return true; }));
+    std::size_t checks = 0;
+    const auto full = problem.solve(known, world.bounds(), x0, p, ob::PlannerTerminationCondition([&checks] {
+                                        ++checks;
+                                        return false;
+                                    }));
     ASSERT_EQ(full.outcome, errt::ExplorationProblem::Outcome::Selected) << full.message;
-    EXPECT_GT(full.nmpcSolves, 4u);
+    ASSERT_GT(full.nmpcSolves, 8u);
+    const std::size_t fireAt = checks - 3;  // the last checks are between rounds of NMPC solves
+    std::size_t count = 0;
+    const auto cut = problem.solve(known, world.bounds(), x0, p,
+                                   ob::PlannerTerminationCondition([&count, fireAt] { return ++count >= fireAt; }));
+    ASSERT_EQ(cut.outcome, errt::ExplorationProblem::Outcome::Selected) << cut.message;
+    EXPECT_GE(cut.nmpcSolves, 2u);
     EXPECT_LT(cut.nmpcSolves, full.nmpcSolves);
+    EXPECT_LE(count, fireAt + 1);  // not asked again once it has fired, but for the stage that stops
+    using State = errt::ExplorationEvaluator::State;
+    std::size_t interrupted = 0;
+    ASSERT_EQ(cut.evaluations.size(), full.evaluations.size());
+    for (std::size_t i = 0; i < cut.evaluations.size(); ++i)
+    {
+        const auto &c = cut.evaluations[i], &f = full.evaluations[i];
+        // The tree, the improvement and the gains are the same; the stage stops between rounds.
+        EXPECT_EQ(c.gain, f.gain) << "candidate " << i;
+        if (c.state == State::Solved)
+        {
+            EXPECT_EQ(f.state, State::Solved) << "candidate " << i;
+            EXPECT_EQ(c.actuation, f.actuation) << "candidate " << i;
+        }
+        if (c.state == State::Pruned)  // pruned against a higher best total: pruned in the full run too
+        {
+            EXPECT_EQ(f.state, State::Pruned) << "candidate " << i;
+        }
+        if (c.state == State::Interrupted)
+        {
+            ++interrupted;
+            EXPECT_TRUE(cut.candidates[i].interrupted);
+            EXPECT_LT(c.lowerBound, cut.evaluations[static_cast<std::size_t>(cut.selected)].total)
+                << "an interrupted candidate could still have won";
+        }
+    }
+    EXPECT_GE(interrupted, 1u);
+    EXPECT_EQ(cut.evaluations[static_cast<std::size_t>(cut.selected)].state, State::Solved);
 }

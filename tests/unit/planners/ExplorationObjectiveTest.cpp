@@ -2,6 +2,7 @@
 // termination, and the goal-sampling parameters of ExplorationProblem, on the paper cave.
 
 #include "PlannerTestSetup.h"
+#include "SeededSampler.h"
 
 #include "OmplLogCapture.h"
 
@@ -251,6 +252,86 @@ TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
         EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
                     planner->getOutcome() == errt::ERRT::Outcome::NoGoalReached);
     }
+}
+
+TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidatesPrunedWhenInterrupted)
+{
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    errt::test::seedStateSamplers(setup.si->getStateSpace(), 31);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 3.0);
+    const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
+    const auto planner = setup.planner(pdef);
+    planner->setLocalSeed(31);
+    const auto lowerBound = [](const errt::Candidate &c) {
+        return c.length - 3.0 * c.informationGain;
+    };  // K_d 1, K_nu 3
+    const auto resolve = [&](const ob::PlannerTerminationCondition &ptc) {
+        planner->clear();
+        pdef->clearSolutionPaths();
+        return planner->solve(ptc);
+    };
+    std::size_t checks = 0;
+    ASSERT_EQ(resolve(ob::PlannerTerminationCondition([&checks] {
+                  ++checks;
+                  return false;
+              })),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const std::vector<errt::Candidate> full = planner->getCandidates();
+    std::size_t withGain = 0, pruned = 0, solvedFull = 0;
+    for (const auto &c : full)
+    {
+        withGain += c.reached && c.informationGain > 0.0 ? 1 : 0;
+        pruned += std::isinf(c.cost) ? 1 : 0;
+        solvedFull += std::isfinite(c.cost) ? 1 : 0;
+    }
+    ASSERT_GT(pruned, 0u) << "nothing pruned on this map: the checks below would check nothing";
+    ASSERT_GE(solvedFull, 4u);
+
+    // pruning = 0: every candidate with gain is solved; the selection is the same.
+    ASSERT_TRUE(planner->params().setParam("pruning", "0"));
+    ASSERT_EQ(resolve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    std::size_t solved = 0;
+    for (const auto &c : planner->getCandidates())
+        solved += std::isfinite(c.cost) ? 1 : 0;
+    EXPECT_EQ(solved, withGain);
+    const int fullSelected = planner->getSelected();
+    ASSERT_TRUE(planner->params().setParam("pruning", "1"));
+
+    // Fired in the NMPC stage, after two solves (the condition is asked before each solve after the first one, so
+    // the NMPC stage asked the last solvedFull - 1 of the checks): the unsolved candidates that could still win are
+    // interrupted, the ones whose bound exceeds the best total stay pruned (+infinity, not interrupted).
+    std::size_t count = 0;
+    const std::size_t fireAt = checks - (solvedFull - 1) + 2;
+    ASSERT_EQ(resolve(ob::PlannerTerminationCondition([&count, fireAt] { return ++count >= fireAt; })),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &cut = planner->getCandidates();
+    ASSERT_EQ(cut.size(), full.size());
+    const double best = cut[static_cast<std::size_t>(planner->getSelected())].cost;
+    std::size_t interrupted = 0, stillPruned = 0;
+    for (std::size_t i = 0; i < cut.size(); ++i)
+    {
+        EXPECT_EQ(cut[i].length, full[i].length) << "candidate " << i << ": not the same tree";
+        if (cut[i].interrupted)
+        {
+            ++interrupted;
+            EXPECT_LE(lowerBound(cut[i]), best) << "candidate " << i << " could not win, yet is interrupted";
+        }
+        if (std::isinf(cut[i].cost))
+        {
+            ++stillPruned;
+            EXPECT_GT(lowerBound(cut[i]), best) << "candidate " << i;
+        }
+    }
+    std::size_t solvedCut = 0;
+    for (const auto &c : cut)
+        solvedCut += std::isfinite(c.cost) ? 1 : 0;
+    EXPECT_EQ(solvedCut, 2u);
+    EXPECT_GE(interrupted, 1u);
+    EXPECT_GE(stillPruned, 1u);
+    EXPECT_TRUE(planner->wasInterrupted());
+    EXPECT_GE(fullSelected, 0);
 }
 
 TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)

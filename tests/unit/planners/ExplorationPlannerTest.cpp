@@ -514,6 +514,22 @@ TEST(ExplorationProblem, RRTstarBaselinePathsAreInterpolatedAsERRTsAndRepeatable
     }
 }
 
+TEST(ExplorationProblem, NoGoalFarEnoughIsNoCandidateWithInvalidGoal)
+{
+    // Goals exist in the map but every viewpoint is closer than min_goal_distance: no planner runs.
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    auto p = testParameters(4);
+    p.minGoalDistance = 1000.0;
+    const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), p);
+    EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate);
+    EXPECT_EQ(r.status, ompl::base::PlannerStatus::INVALID_GOAL);
+    EXPECT_TRUE(r.goals.empty());
+    EXPECT_TRUE(r.candidates.empty());
+    EXPECT_EQ(r.selected, -1);
+    EXPECT_NE(r.message.find("min_goal_distance"), std::string::npos) << r.message;
+}
+
 TEST(ExplorationProblem, ShippedMapIsThePaperCave)
 {
     // tests/data/cave1_known30.bt (used by the `errt plan` tests) is exactly this map; set

@@ -1,5 +1,6 @@
 // ERRT with a MultiGoalRegion on hand-built octree maps.
 
+#include "SeededSampler.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -378,17 +379,7 @@ TEST(ERRTMultiGoal, ClearReplaysTheTreeWithASeededSampler)
 {
     ompl::RNG::setSeed(5);
     Map map;
-    // A state sampler that starts from the same seed whenever the planner allocates one.
-    class SeededSampler : public ob::RealVectorStateSampler
-    {
-    public:
-        explicit SeededSampler(const ob::StateSpace *space) : ob::RealVectorStateSampler(space)
-        {
-            rng_.setLocalSeed(11);
-        }
-    };
-    map.si->getStateSpace()->setStateSamplerAllocator(
-        [](const ob::StateSpace *space) { return std::make_shared<SeededSampler>(space); });
+    errt::test::seedStateSamplers(map.si->getStateSpace(), 11);
     map.addDefaultGoals();
     auto planner = makePlanner(map, 400);  // no setLocalSeed: the goal bias keeps the seed drawn at construction
     ASSERT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
