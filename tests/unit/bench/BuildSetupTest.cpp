@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <memory>
 #include <vector>
 
@@ -72,6 +74,18 @@ TEST(BuildSetup, SameProblemAsSolve)
     ASSERT_GE(solved.selected, 0);
     ASSERT_GE(first->getSelected(), 0);
     EXPECT_TRUE(pdef->hasExactSolution());
+    // The same tree, candidates and selection as solve() itself.
+    EXPECT_EQ(first->getSelected(), solved.selected);
+    for (std::size_t i = 0; i < solved.candidates.size(); ++i)
+    {
+        EXPECT_EQ(first->getCandidates()[i].reached, solved.candidates[i].reached) << i;
+        if (solved.candidates[i].reached)
+        {
+            EXPECT_EQ(first->getCandidates()[i].length, solved.candidates[i].length) << i;
+            const double a = first->getCandidates()[i].cost, b = solved.candidates[i].cost;
+            EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << i << ": " << a << " vs " << b;
+        }
+    }
     const auto again = plan(problem.buildSetup(cave.known, cave.world->bounds(), x0, p));
     EXPECT_EQ(again->getSelected(), first->getSelected());
     for (std::size_t i = 0; i < first->getCandidates().size(); ++i)

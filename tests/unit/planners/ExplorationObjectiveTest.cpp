@@ -247,11 +247,9 @@ TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
     const ompl::time::point t0 = ompl::time::now();
     const ob::PlannerStatus status = planner->ob::Planner::solve(0.5);
     EXPECT_LT(ompl::time::seconds(ompl::time::now() - t0), 30.0);  // generous
-    if (planner->getGoalsReached() > 0)
-    {
-        EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
-                    planner->getOutcome() == errt::ERRT::Outcome::NoGoalReached);
-    }
+    ASSERT_GT(planner->getGoalsReached(), 0u);  // 0.5 s of tree reaches goals of the cave (1000 iterations do)
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::Selected);
 }
 
 TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidatesPrunedWhenInterrupted)

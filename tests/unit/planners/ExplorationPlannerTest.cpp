@@ -24,6 +24,9 @@
 #include <octomap/OcTree.h>
 
 #include <gtest/gtest.h>
+#include <array>
+#include <thread>
+#include <utility>
 
 #include <cmath>
 #include <cstdlib>
@@ -289,6 +292,31 @@ TEST(ExplorationEvaluator, RejectsBadInput)
     }
     EXPECT_THROW(errt::ExplorationEvaluator(setup.gain, setup.solver, Eigen::VectorXd::Zero(3)), errt::Exception);
     EXPECT_THROW(errt::ExplorationEvaluator(nullptr, setup.solver, Eigen::VectorXd::Zero(8)), errt::Exception);
+    EXPECT_THROW(errt::ExplorationEvaluator(setup.gain, nullptr, Eigen::VectorXd::Zero(8)), errt::Exception);
+    Eigen::VectorXd nanState = errt::ExplorationProblem::uavState(cave.start);
+    nanState[4] = std::nan("");
+    EXPECT_THROW(errt::ExplorationEvaluator(setup.gain, setup.solver, nanState), errt::Exception);
+    // Each weight by name: NaN, infinite and negative are refused.
+    const std::pair<const char *, double errt::ExplorationEvaluator::Options::*> weights[] = {
+        {"K_d", &errt::ExplorationEvaluator::Options::distanceWeight},
+        {"K_nu", &errt::ExplorationEvaluator::Options::gainWeight},
+        {"K_a", &errt::ExplorationEvaluator::Options::actuationWeight}};
+    for (const auto &[name, member] : weights)
+        for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -1.0})
+        {
+            errt::ExplorationEvaluator::Options w;
+            w.*member = bad;
+            try
+            {
+                errt::ExplorationEvaluator e(setup.gain, setup.solver, errt::ExplorationProblem::uavState(cave.start),
+                                             w);
+                ADD_FAILURE() << name << " = " << bad << " accepted";
+            }
+            catch (const errt::Exception &e)
+            {
+                EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+            }
+        }
 }
 
 TEST(ExplorationProblem, PlansACollisionFreePathThatSeesUnknownSpace)
@@ -530,6 +558,88 @@ TEST(ExplorationProblem, NoGoalFarEnoughIsNoCandidateWithInvalidGoal)
     EXPECT_NE(r.message.find("min_goal_distance"), std::string::npos) << r.message;
 }
 
+TEST(ExplorationProblem, CostTermsAreThePapersFromThePathPoints)
+{
+    // J_d = K_d * (sum of the distances between the path's points), J_e = -K_nu * nu, total = J_d + J_e + K_a * J_a,
+    // recomputed here from the candidate's points, not from the evaluator's own length.
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    auto p = testParameters(6);
+    p.kD = 2.0;
+    p.kNu = 0.5;
+    p.kA = 3.0;
+    const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), p);
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+    std::size_t solved = 0;
+    for (std::size_t i = 0; i < r.candidates.size(); ++i)
+    {
+        const auto &e = r.evaluations[i];
+        if (e.state != errt::ExplorationEvaluator::State::Solved)
+            continue;
+        ++solved;
+        const auto &states = r.candidates[i].path->getStates();
+        double length = 0.0;
+        for (std::size_t k = 1; k < states.size(); ++k)
+        {
+            const auto *a = states[k - 1]->as<ompl::base::RealVectorStateSpace::StateType>();
+            const auto *b = states[k]->as<ompl::base::RealVectorStateSpace::StateType>();
+            length += std::sqrt((a->values[0] - b->values[0]) * (a->values[0] - b->values[0]) +
+                                (a->values[1] - b->values[1]) * (a->values[1] - b->values[1]) +
+                                (a->values[2] - b->values[2]) * (a->values[2] - b->values[2]));
+        }
+        EXPECT_NEAR(e.length, length, 1e-9 * length) << "candidate " << i;
+        EXPECT_NEAR(e.distanceCost, 2.0 * length, 1e-9 * length) << "candidate " << i;
+        EXPECT_EQ(e.explorationCost, -0.5 * static_cast<double>(e.gain)) << "candidate " << i;
+        EXPECT_NEAR(e.total, 2.0 * length - 0.5 * static_cast<double>(e.gain) + 3.0 * e.actuation,
+                    1e-9 * std::max(1.0, std::abs(e.total)))
+            << "candidate " << i;
+        EXPECT_GT(e.actuation, 0.0) << "candidate " << i;
+    }
+    EXPECT_GE(solved, 2u);
+}
+
+TEST(ExplorationProblem, OneGoalIsPlannedAndSelected)
+{
+    const Cave cave(1);
+    errt::ExplorationProblem problem;
+    auto p = testParameters(2);
+    p.nGoal = 1;
+    const auto r = problem.solve(cave.known, cave.world->bounds(), errt::ExplorationProblem::uavState(cave.start), p);
+    ASSERT_EQ(r.goals.size(), 1u);
+    ASSERT_EQ(r.candidates.size(), 1u);
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
+    EXPECT_EQ(r.selected, 0);
+    EXPECT_EQ(r.nmpcSolves, 1u);
+    EXPECT_LE((r.path.back() - r.goals[0]).norm(), p.goalRadius + 1e-9);
+}
+
+TEST(ExplorationProblem, ConcurrentCallsPlanAsCallsOneAfterTheOther)
+{
+    // Every random choice flows from the call's seed (no process-wide RNG state): two calls in two threads give
+    // the plans the same calls give one after the other.
+    const Cave cave(1);
+    const Eigen::VectorXd state = errt::ExplorationProblem::uavState(cave.start);
+    const auto plan = [&](std::uint64_t seed) {
+        errt::ExplorationProblem problem;  // one per thread
+        return problem.solve(cave.known, cave.world->bounds(), state, testParameters(seed, 600, 12));
+    };
+    const std::array<std::uint64_t, 2> seeds{{41, 42}};
+    std::array<errt::ExplorationProblem::Result, 2> alone, together;
+    for (std::size_t i = 0; i < 2; ++i)
+        alone[i] = plan(seeds[i]);
+    std::thread other([&] { together[1] = plan(seeds[1]); });
+    together[0] = plan(seeds[0]);
+    other.join();
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        ASSERT_EQ(alone[i].outcome, errt::ExplorationProblem::Outcome::Selected) << alone[i].message;
+        EXPECT_EQ(together[i].selected, alone[i].selected) << "seed " << seeds[i];
+        EXPECT_EQ(together[i].path, alone[i].path) << "seed " << seeds[i];
+        EXPECT_EQ(together[i].goals, alone[i].goals) << "seed " << seeds[i];
+    }
+    EXPECT_NE(alone[0].path, alone[1].path);  // the two seeds plan differently
+}
+
 TEST(ExplorationProblem, ShippedMapIsThePaperCave)
 {
     // tests/data/cave1_known30.bt (used by the `errt plan` tests) is exactly this map; set
@@ -558,14 +668,18 @@ TEST(ExplorationProblem, OneIterationStillReportsEveryGoal)
     ASSERT_FALSE(r.goals.empty());
     EXPECT_EQ(r.candidates.size(), r.goals.size());
     EXPECT_EQ(r.evaluations.size(), r.goals.size());
-    if (r.outcome == errt::ExplorationProblem::Outcome::NoCandidate)
+    // One iteration reaches no goal of the cave (the nearest is several metres away): a distinct outcome, with
+    // every goal reported as not reached.
+    EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate) << r.message;
+    EXPECT_NE(r.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(r.selected, -1);
+    EXPECT_TRUE(r.path.empty());
+    EXPECT_EQ(r.nmpcSolves, 0u);
+    for (std::size_t i = 0; i < r.candidates.size(); ++i)
     {
-        EXPECT_EQ(r.selected, -1);
-        EXPECT_TRUE(r.path.empty());
-        EXPECT_EQ(r.nmpcSolves, 0u);
+        EXPECT_FALSE(r.candidates[i].reached) << "candidate " << i;
+        EXPECT_EQ(r.evaluations[i].state, errt::ExplorationEvaluator::State::NotReached) << "candidate " << i;
     }
-    else
-        EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::Selected) << r.message;
 }
 
 namespace

@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -177,11 +178,19 @@ TEST(ERRTMultiGoal, EveryReachedGoalHasACollisionFreePathFromTheStart)
     ob::PlannerData data(map.si);
     planner->getPlannerData(data);
     unsigned int tagged = 0;
+    std::vector<bool> goalTagged(map.goals->getGoalCount(), false);
     for (unsigned int v = 0; v < data.numVertices(); ++v)
         if (data.getVertex(v).getTag() > 0)
         {
             ++tagged;
             EXPECT_TRUE(data.isGoalVertex(v));
+            // Tag = goal index + 1: the vertex lies in that goal's ball, which was reached, and only once.
+            const auto goal = static_cast<std::size_t>(data.getVertex(v).getTag() - 1);
+            ASSERT_LT(goal, goalTagged.size());
+            EXPECT_TRUE(map.goals->isInGoal(data.getVertex(v).getState(), goal)) << "goal " << goal;
+            EXPECT_TRUE(cands[goal].reached) << "goal " << goal;
+            EXPECT_FALSE(goalTagged[goal]) << "goal " << goal << " tagged twice";
+            goalTagged[goal] = true;
         }
     EXPECT_EQ(tagged, reached);
 
@@ -404,6 +413,35 @@ TEST(ERRTMultiGoal, ClearReplaysTheTreeWithASeededSampler)
     EXPECT_EQ(flatten(planner->getCandidates(), map.si), reseeded);
 }
 
+TEST(ERRTMultiGoal, NoCandidateWithACostIsTimeoutInterruptedOrNoGoalReached)
+{
+    // The evaluator gives no candidate a cost: interrupted by the condition (Outcome::Interrupted) or excluded
+    // without one (Outcome::NoGoalReached); either way TIMEOUT and no solution path, although the tree reached goals.
+    for (const bool fire : {true, false})
+    {
+        ompl::RNG::setSeed(7);
+        Map map;
+        map.addDefaultGoals();
+        auto planner = makePlanner(map, 800);
+        const errt::ERRT *p = planner.get();
+        const ob::PlannerTerminationCondition ptc([p, fire] { return fire && p->numIterations() >= 800; });
+        planner->setTerminableEvaluator(
+            [](std::vector<errt::Candidate> &cands, const ob::PlannerTerminationCondition &condition) {
+                for (auto &c : cands)
+                {
+                    c.cost = std::numeric_limits<double>::quiet_NaN();
+                    c.interrupted = c.interrupted || (c.reached && condition());
+                }
+            });
+        EXPECT_EQ(planner->solve(ptc), ob::PlannerStatus::TIMEOUT) << "fired " << fire;
+        EXPECT_GT(planner->getGoalsReached(), 0u);
+        EXPECT_EQ(planner->getSelected(), -1);
+        EXPECT_EQ(planner->wasInterrupted(), fire);
+        EXPECT_EQ(planner->getOutcome(), fire ? errt::ERRT::Outcome::Interrupted : errt::ERRT::Outcome::NoGoalReached);
+        EXPECT_FALSE(map.pdef->hasSolution());
+    }
+}
+
 TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
 {
     ompl::RNG::setSeed(7);
@@ -460,10 +498,9 @@ TEST(ERRTMultiGoal, TightTimeBudgetEndsTheCall)
     const double seconds = ompl::time::seconds(ompl::time::now() - start);
     EXPECT_LT(seconds, 10.0);  // generous: the tree alone would take hours
     EXPECT_LT(planner->numIterations(), 100000000u);
-    if (planner->getGoalsReached() > 0)
-    {
-        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-        ASSERT_GE(planner->getSelected(), 0);
-        EXPECT_TRUE(planner->getCandidates()[static_cast<std::size_t>(planner->getSelected())].path);
-    }
+    // 0.3 s of tree reaches goals on this small map (about 300 iterations do), so a candidate is selected.
+    ASSERT_GT(planner->getGoalsReached(), 0u);
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_GE(planner->getSelected(), 0);
+    EXPECT_TRUE(planner->getCandidates()[static_cast<std::size_t>(planner->getSelected())].path);
 }

@@ -154,6 +154,32 @@ TEST(TrajectoryImprover, UnreachableGoalKeepsTheChain)
     EXPECT_FALSE(connected);
 }
 
+TEST(TrajectoryImprover, EdgeCasesOfTheChainAndTheGoal)
+{
+    Corridors map({{0, 0, 10, 10}});
+    errt::TrajectoryImprover imp(map.si, 0.5);
+    bool connected = true;
+    // An empty chain or a null goal: nothing to join, the chain is returned as it is.
+    EXPECT_TRUE(imp.connectGoal({}, map.pt(5, 5), &connected).empty());
+    EXPECT_FALSE(connected);
+    const std::vector<const ob::State *> chain{map.pt(1, 1), map.pt(3, 1), map.pt(3, 3)};
+    connected = true;
+    EXPECT_EQ(imp.connectGoal(chain, nullptr, &connected), chain);
+    EXPECT_FALSE(connected);
+    EXPECT_EQ(imp.improve({}, map.pt(5, 5)).getStateCount(), 0u);
+    // A vertex on the goal: the goal replaces it, no zero-length segment.
+    const ob::State *goal = map.pt(1, 1);
+    const auto joined = imp.connectGoal(chain, goal, &connected);
+    EXPECT_TRUE(connected);
+    ASSERT_EQ(joined.size(), 1u);
+    EXPECT_EQ(joined.back(), goal);
+    // A repeated state in the path adds no point, so no zero-length segment.
+    const auto path = imp.interpolate({map.pt(1, 1), map.pt(2, 1), map.pt(2, 1), map.pt(3, 1)});
+    ASSERT_EQ(path.getStateCount(), 5u);  // 1, 1.5, 2, 2.5, 3
+    for (std::size_t k = 1; k < path.getStateCount(); ++k)
+        EXPECT_NEAR(map.si->distance(path.getState(k - 1), path.getState(k)), 0.5, 1e-12) << k;
+}
+
 TEST(TrajectoryImprover, RejectsBadSpacing)
 {
     Corridors map({{0, 0, 10, 10}});
