@@ -17,14 +17,16 @@ namespace errt::cli
      * @brief A CLI11 validator: the value is a decimal integer (optional sign, digits only) within [min, max].
      *
      * Use it with `Option::transform`: it rewrites the value without leading zeros before CLI11 converts it (CLI11
-     * would read "010" as octal 8).
+     * would read "010" as octal 8). @p showRange false leaves the range out of the help (when the full range of
+     * the type is only a check that the value is an integer).
      */
     template <typename T>
-    CLI::Validator integerIn(T min, T max)
+    CLI::Validator integerIn(T min, T max, bool showRange = true)
     {
         static_assert(std::is_integral_v<T>, "integerIn is for integer options");
         std::ostringstream description;
-        description << CLI::detail::type_name<T>() << " in [" << min << " - " << max << "]";
+        if (showRange)
+            description << CLI::detail::type_name<T>() << " in [" << min << " - " << max << "]";
         return CLI::Validator(
             [min, max](std::string &input) -> std::string {
                 const bool negative = !input.empty() && input[0] == '-';

@@ -203,7 +203,7 @@ void errt::cli::registerWorldCommand(CLI::App &app)
         "and hard-to-see nooks, all free space connected to the start (see docs/worlds.md)");
     // The counts' ranges are CaveOptions'; here only "an integer".
     const CLI::Validator anyInt =
-        errt::cli::integerIn(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+        errt::cli::integerIn(std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), false);
     cave->add_option("--seed", caveArgs->seed, "Random seed; the same seed gives the same file")
         ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
         ->capture_default_str();

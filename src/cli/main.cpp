@@ -32,12 +32,23 @@ namespace
             names += (names.empty() ? "" : ", ") + c->get_name();
         return "unknown command '" + rest.front() + "' for '" + path + "'; expected one of: " + names;
     }
+
+    /** The help of @p app and of every command below it, each under its full name (CLI11's own --help-all
+     *  shows one level of subcommands without their options). */
+    void printAllHelp(const CLI::App &app, const std::string &parents)
+    {
+        const std::string name = parents.empty() ? app.get_name() : parents + " " + app.get_name();
+        std::cout << (parents.empty() ? "" : "\n== " + name + " ==\n") << app.help(parents);
+        for (const CLI::App *sub : app.get_subcommands([](const CLI::App *) { return true; }))
+            printAllHelp(*sub, name);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     CLI::App app{"errt: Exploration-RRT planning, missions and benchmarks"};
+    app.name("errt");  // in usage lines and the help, whatever the path it was started by
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Show help for every subcommand");
     app.set_version_flag("--version", std::string("errt ") + ERRT_VERSION);
@@ -55,9 +66,10 @@ int main(int argc, char **argv)
     {
         return app.exit(e);
     }
-    catch (const CLI::CallForAllHelp &e)
+    catch (const CLI::CallForAllHelp &)
     {
-        return app.exit(e);
+        printAllHelp(app, "");
+        return 0;
     }
     catch (const CLI::CallForVersion &e)
     {
