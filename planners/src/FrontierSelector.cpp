@@ -1,5 +1,6 @@
 #include <errt/Exception.h>
 #include <errt/planners/FrontierSelector.h>
+#include <errt/planners/TrajectoryImprover.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -29,26 +30,6 @@ namespace
     {
         const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
         return Eigen::Vector3d(v[0], v[1], v[2]);
-    }
-
-    /** Points of @p path at most @p spacing apart: for each segment a -> b, a + j spacing (strictly before b), b. */
-    std::vector<Eigen::Vector3d> interpolated(const std::vector<Eigen::Vector3d> &vertices, double spacing)
-    {
-        std::vector<Eigen::Vector3d> out;
-        if (vertices.empty())
-            return out;
-        out.push_back(vertices.front());
-        for (std::size_t k = 1; k < vertices.size(); ++k)
-        {
-            const Eigen::Vector3d a = vertices[k - 1], b = vertices[k];
-            const double d = (b - a).norm();
-            if (d == 0.0)
-                continue;
-            for (unsigned int j = 1; j * spacing < d; ++j)
-                out.push_back(a + (j * spacing / d) * (b - a));
-            out.push_back(b);
-        }
-        return out;
     }
 }  // namespace
 
@@ -214,12 +195,14 @@ errt::FrontierSelector::Result errt::FrontierSelector::plan(const ob::SpaceInfor
         }
 
         const auto solution = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-        std::vector<Eigen::Vector3d> vertices;
-        for (const ob::State *s : solution->getStates())
-            vertices.push_back(positionOf(s));
-        if (vertices.back() != target.goal && si->checkMotion(solution->getStates().back(), goal.get()))
-            vertices.push_back(target.goal);
-        result.path = interpolated(vertices, options_.interpolationSpacing);
+        std::vector<const ob::State *> vertices(solution->getStates().begin(), solution->getStates().end());
+        if (positionOf(vertices.back()) != target.goal && si->checkMotion(vertices.back(), goal.get()))
+            vertices.push_back(goal.get());
+        // Interpolated as ERRT's candidates are.
+        og::PathGeometric points = errt::TrajectoryImprover(si, options_.interpolationSpacing).interpolate(vertices);
+        result.path.clear();
+        for (const ob::State *s : points.getStates())
+            result.path.push_back(positionOf(s));
         for (std::size_t i = 1; i < result.path.size(); ++i)
             result.length += (result.path[i] - result.path[i - 1]).norm();
         result.status = Status::Reached;

@@ -27,6 +27,7 @@
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/NBVPlanner.h>
+#include <errt/planners/TrajectoryImprover.h>
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/ProblemDefinition.h>
@@ -109,32 +110,6 @@ namespace
     private:
         unsigned int iterationLimit_;
     };
-
-    /** The path's points at most @p spacing apart (as ExplorationProblem interpolates RRT*'s solution). */
-    og::PathGeometric interpolated(const og::PathGeometric &path, double spacing)
-    {
-        const ob::SpaceInformationPtr &si = path.getSpaceInformation();
-        og::PathGeometric out(si);
-        if (path.getStateCount() == 0)
-            return out;
-        out.append(path.getState(0));
-        ob::State *tmp = si->allocState();
-        for (std::size_t k = 1; k < path.getStateCount(); ++k)
-        {
-            const ob::State *a = path.getState(k - 1), *b = path.getState(k);
-            const double d = si->distance(a, b);
-            if (d == 0.0)
-                continue;
-            for (unsigned int j = 1; j * spacing < d; ++j)
-            {
-                si->getStateSpace()->interpolate(a, b, j * spacing / d, tmp);
-                out.append(tmp);
-            }
-            out.append(b);
-        }
-        si->freeState(tmp);
-        return out;
-    }
 
     std::string real(double v)
     {
@@ -427,7 +402,10 @@ namespace
                         const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
                         if (path && path->getStateCount() > 0)
                         {
-                            const og::PathGeometric points = interpolated(*path, spacing);
+                            // As ERRT's candidates and the RRT* baseline of `errt plan` are interpolated.
+                            const og::PathGeometric points =
+                                errt::TrajectoryImprover(path->getSpaceInformation(), spacing)
+                                    .interpolate({path->getStates().begin(), path->getStates().end()});
                             const errt::ExplorationObjective::Terms terms = scoring->evaluatePath(points);
                             length = terms.length;
                             gain = static_cast<double>(terms.gain);
