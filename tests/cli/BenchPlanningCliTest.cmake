@@ -111,6 +111,30 @@ if(CASE STREQUAL "log")
     message(FATAL_ERROR "${log}: ${blocks} ERRT progress blocks with 'best cost REAL', 'goals reached INTEGER', "
                         "'information gain REAL', 'iterations INTEGER', expected 2")
   endif()
+  # ERRT's scored total (post-run event: the solution path interpolated and evaluated again) is the total ERRT
+  # itself selected ('best cost'): the path is scored as it was planned (an interpolation without a rounding
+  # tolerance once added points and made them differ by 5 on cave30).
+  find_program(PYTHON3 python3 REQUIRED)
+  execute_process(COMMAND "${PYTHON3}" -c [=[
+import sys
+lines = open(sys.argv[1]).read().split('\n')
+i = lines.index('geometric_ERRT')
+while not lines[i].endswith('properties for each run'):
+    i += 1
+m = int(lines[i].split()[0])
+names = lines[i + 1:i + 1 + m]
+runs = int(lines[i + 1 + m].split()[0])
+for r in range(runs):
+    values = [v.strip() for v in lines[i + 2 + m + r].split(';')]
+    best = float(values[names.index('best cost REAL')])
+    total = float(values[names.index('total cost REAL')])
+    if abs(best - total) > 1e-6 * max(1.0, abs(best)):
+        sys.exit('run %d: best cost %r, scored total cost %r' % (r, best, total))
+print('ok', runs)
+]=] "${log}" RESULT_VARIABLE rc OUTPUT_VARIABLE checked ERROR_VARIABLE why)
+  if(NOT rc EQUAL 0 OR NOT checked MATCHES "^ok 1")
+    message(FATAL_ERROR "${log}: ERRT's scored total differs from its own: ${why}${checked}")
+  endif()
   find_program(STATISTICS ompl_benchmark_statistics)
   if(STATISTICS)
     expect_match("${OUT}" "database [^\n]*planning.db")
