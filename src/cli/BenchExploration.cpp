@@ -471,9 +471,10 @@ namespace
            << "; time limit "
            << (sweep.timeLimit ? fixed(*sweep.timeLimit, 0) + " s" : std::string("from the tunings (default 1200 s)"))
            << "; planning charge "
-           << (sweep.planningCharge && *sweep.planningCharge >= 0.0
-                   ? fixed(*sweep.planningCharge, 3) + " s per call"
-                   : std::string("the measured wall-clock time of each call"))
+           << (!sweep.planningCharge
+                   ? std::string("from the tunings (default: the measured wall-clock time of each call)")
+               : *sweep.planningCharge >= 0.0 ? fixed(*sweep.planningCharge, 3) + " s per call"
+                                              : std::string("the measured wall-clock time of each call"))
            << ". " << runs.rows.size() << " of " << sweep.size() << " runs.\n\n";
         md << "Times are mission times (flight plus charged planning time). The figures at 90 % and 100 % coverage "
               "are over the runs that reached that coverage (n).\n\n";

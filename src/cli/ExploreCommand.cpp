@@ -180,7 +180,9 @@ namespace
         };
         std::cout << "90 %: " << figure(summary.timeTo90, "s") << ", " << figure(summary.distanceTo90, "m")
                   << "; 100 %: " << figure(summary.timeTo100, "s") << ", " << figure(summary.distanceTo100, "m")
-                  << "\nresults in " << out << "/ (summary.json, coverage.csv, trajectory.csv, final_map.bt"
+                  << "\nresults in " << out
+                  << "/ (summary.json, coverage.csv, trajectory.csv, plans.csv, candidates.csv, map_topdown.csv, "
+                     "final_map.bt"
                   << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
         if (!plotError.empty())
             std::cerr << "errt explore: warning: no pictures: " << plotError << std::endl;

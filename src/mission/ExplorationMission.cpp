@@ -19,7 +19,8 @@
 
 namespace
 {
-    /** Seed of the planner's call @p call of a mission with seed @p seed, in [1, 2^32 - 1]. */
+    /** Seed of the planner's call @p call (0, 1, ...) of a mission with seed @p seed:
+     *  1 + ((seed mod (2^32 - 2)) * 100003 + call) mod (2^32 - 2), in [1, 2^32 - 2]. */
     std::uint64_t callSeed(std::uint64_t seed, std::size_t call)
     {
         constexpr std::uint64_t range = 0xfffffffeULL;
@@ -124,6 +125,9 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         }
     };
     const auto sampleCoverage = [&] {
+        if (!log_.coverage.empty() && log_.coverage.back().time == missionTime() &&
+            log_.coverage.back().distance == vehicle.distance())
+            return;  // nothing happened since the last sample (e.g. the end right after the last plan)
         MissionLog::CoverageSample s;
         s.time = missionTime();
         s.distance = vehicle.distance();
@@ -183,7 +187,9 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
 
         callTimes.push_back(wall);
         summary.planningTime += wall;
-        charged += options_.planningCharge < 0.0 ? wall : options_.planningCharge;
+        // The clock stops at the time limit: a call that would end after it is charged up to the limit only.
+        const double charge = options_.planningCharge < 0.0 ? wall : options_.planningCharge;
+        charged += std::min(charge, std::max(0.0, options_.timeLimit - missionTime()));
         ++summary.planningCalls;
         summary.inFlightReplans += inFlight ? 1 : 0;
         summary.goalFallbacks += result.goalFallback ? 1 : 0;
@@ -244,7 +250,8 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
         }
         else
         {
-            ++summary.failedPlans;
+            // The call that finds nothing left to explore is the mission's end, not a failed plan.
+            summary.failedPlans += result.outcome == ExplorationProblem::Outcome::ExplorationComplete ? 0 : 1;
             summary.rejectedTurns += sharpTurn ? 1 : 0;
             if (result.outcome == ExplorationProblem::Outcome::ExplorationComplete)
             {

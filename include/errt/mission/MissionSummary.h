@@ -42,7 +42,8 @@ namespace errt
         std::size_t planningCalls{0};                                    ///< planning calls
         std::size_t inFlightReplans{0};  ///< calls made while a path was still being flown
         std::size_t goalFallbacks{0};    ///< calls whose goal sampling fell back to the whole map
-        std::size_t failedPlans{0};      ///< calls that selected no path (or one that was not taken)
+        std::size_t failedPlans{0};      ///< calls that selected no path (or one that was not taken); not the last
+                                         ///< call, which finds exploration complete
         std::size_t rejectedTurns{0};    ///< in-flight paths not taken because they turned too sharply
         double planningTimeP50{0.0};     ///< median wall-clock time of a call [s]
         double planningTimeP95{0.0};     ///< 95th percentile [s]

@@ -132,6 +132,31 @@ TEST(ExplorationMission, CompleteAtOnceWhenEverythingIsKnown)
     EXPECT_EQ(s.planningCalls, 1u);
     EXPECT_EQ(s.flightTime, 0.0);
     EXPECT_EQ(s.distance, 0.0);
+    EXPECT_EQ(s.failedPlans, 0u);  // the call that finds exploration complete is not a failed plan
+}
+
+TEST(ExplorationMission, TheClockStopsAtTheTimeLimitAndTheLastSampleIsNotRepeated)
+{
+    // A charge of 1.5 s per call: a call started 1 s before the limit is charged up to the limit, not past it.
+    errt::MissionOptions o = fastOptions();
+    o.planningCharge = 1.5;
+    o.timeLimit = 5.0;
+    errt::ExplorationMission mission(twoRooms(), o);
+    const errt::MissionSummary s = mission.run();
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::TimeLimit);
+    EXPECT_LE(s.missionTime, o.timeLimit + o.controlPeriod + 1e-9);
+    EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
+    EXPECT_LT(s.chargedPlanningTime, 1.5 * static_cast<double>(s.planningCalls) + 1e-9);
+    // And on a complete mission: no two coverage samples alike at the end.
+    errt::ExplorationMission complete(twoRooms(), fastOptions());
+    ASSERT_EQ(complete.run().outcome, errt::MissionSummary::Outcome::Complete);
+    for (const errt::ExplorationMission *m : {&mission, &complete})
+    {
+        const auto &cov = m->log().coverage;
+        ASSERT_GE(cov.size(), 2u);
+        const auto &last = cov.back(), &before = cov[cov.size() - 2];
+        EXPECT_FALSE(last.time == before.time && last.distance == before.distance) << "the last sample is repeated";
+    }
 }
 
 TEST(ExplorationMission, StopsAtTheTimeLimit)
