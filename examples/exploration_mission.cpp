@@ -2,10 +2,13 @@
 // discovery at r_s + 1 m, the UAV following each path at 1.2 m/s), stopped after 60 s of mission time.
 #include <errt/errt.h>
 
+#include <ompl/util/Console.h>
+
 #include <iostream>
 
 int main()
 {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // no OMPL line per planning call
     const errt::World world = errt::CaveGenerator(errt::CaveOptions::paperCave(1)).generate();
 
     errt::MissionOptions options;  // Table I planner parameters, goals sampled near the vehicle first

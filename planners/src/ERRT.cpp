@@ -280,7 +280,8 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
             break;
         }
         objective.solveActuation(*candidates[i].path, terms[i]);
-        if (!std::isfinite(terms[i].actuation) || terms[i].actuation < 0.0)
+        if (!NmpcSummary::isSuccess(terms[i].nmpcStatus) || !std::isfinite(terms[i].actuation) ||
+            terms[i].actuation < 0.0)
         {
             candidates[i].cost = nan;
             continue;

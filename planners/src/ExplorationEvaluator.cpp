@@ -198,7 +198,9 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
             const NmpcSummary &summary = summaries[r];
             Evaluation &e = evaluations_[i];
             e.nmpcStatus = summary.status;
-            if (!std::isfinite(summary.actuationCost) || summary.actuationCost < 0.0)
+            // A solve that did not converge has no optimal inputs, so no J_a (its fallback inputs may even be u_ref,
+            // J_a = 0, which would win): excluded, as a non-finite or negative J_a is.
+            if (!summary.succeeded() || !std::isfinite(summary.actuationCost) || summary.actuationCost < 0.0)
             {
                 e.state = State::Failed;
                 candidates[i].cost = nan;

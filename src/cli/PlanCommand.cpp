@@ -146,6 +146,9 @@ namespace
                 k["info_gain"] = c.reached ? nlohmann::json(e.gain) : nlohmann::json(nullptr);
                 k["lower_bound"] = number(e.lowerBound);
                 k["actuation"] = number(e.actuation);
+                k["nmpc_status"] = e.nmpcStatus == errt::NmpcSummary::Status::NotSolved
+                                       ? nlohmann::json(nullptr)
+                                       : nlohmann::json(errt::NmpcSummary::statusName(e.nmpcStatus));
                 k["cost"] = number(e.total);
             }
             nlohmann::json path = nlohmann::json::array();

@@ -126,6 +126,6 @@ bool errt::NmpcOptions::isValid(const DynamicsModel &model, std::string *error) 
         return false;
     if (hessian == Hessian::Exact && !model.hasSecondDerivatives())
         return fail(error, "solver hessian 'exact' needs second derivatives, which " + name +
-                               " does not provide (use 'limited-memory')");
+                               " does not provide (use 'gauss-newton' or 'limited-memory')");
     return model.isSampleTimeValid(sampleTime, error);
 }

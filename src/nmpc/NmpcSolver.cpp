@@ -370,9 +370,25 @@ private:
         }
     }
 
+    /** All of @p o's Ipopt options, or none: on a rejected one the previous options are restored. */
     void applyIpoptOptions(const NmpcOptions &o)
     {
+        try
+        {
+            setIpoptOptions(o);
+        }
+        catch (...)
+        {
+            if (problem_)
+                setIpoptOptions(options_);  // the options of the last successful setOptions()
+            throw;
+        }
+    }
+
+    void setIpoptOptions(const NmpcOptions &o)
+    {
         Ipopt::SmartPtr<Ipopt::OptionsList> opts = app_->Options();
+        opts->clear();  // an extra option of an earlier setOptions() must not outlive it
         bool ok = true;
         ok &= opts->SetIntegerValue("print_level", o.printLevel);
         ok &= opts->SetStringValue("sb", "yes");
@@ -407,7 +423,14 @@ private:
         // residual asks for it.
         ok &= opts->SetIntegerValue("min_refinement_steps", 0);
         for (const auto &[name, value] : o.ipoptOptions)
+        {
+            // Set at every solve from NmpcOptions (initialBarrier, warmStartBarrier, warmStartMultipliers).
+            if (name == "mu_init" || name == "warm_start_init_point")
+                throw Exception("NmpcSolver: Ipopt option '" + name +
+                                "' is set at every solve; use NmpcOptions::initialBarrier / warmStartBarrier / "
+                                "warmStartMultipliers");
             ok &= setIpoptOption(name, value);
+        }
         if (!ok)
             throw Exception("NmpcSolver: Ipopt rejected an option (see the message above)");
     }

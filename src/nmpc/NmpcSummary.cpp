@@ -4,6 +4,11 @@
 
 bool errt::NmpcSummary::succeeded() const
 {
+    return isSuccess(status);
+}
+
+bool errt::NmpcSummary::isSuccess(Status status)
+{
     return status == Status::Success || status == Status::AcceptableLevel;
 }
 

@@ -53,22 +53,26 @@ std::vector<Eigen::Vector3d> errt::ActuationObjective::referencePositions(
     if (referenceSpacing_ <= 0.0 || points.size() < 2)
         return points;
 
-    // Points at arc length 0, d, 2d, ... along the polyline, and its end point.
+    // Points at arc length 0, d, 2d, ... along the polyline, and its end point; only the first n_p are references
+    // (the solver uses no more), so a spacing that is tiny against the path's length costs n_p points, not millions.
+    const std::size_t horizon = solver_->getOptions().horizon;
     std::vector<Eigen::Vector3d> resampled{points.front()};
-    double next = referenceSpacing_;  // arc length of the next sample
-    double travelled = 0.0;           // arc length at the start of the current segment
-    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    std::size_t k = 1;       // index of the next sample, at arc length k d
+    double travelled = 0.0;  // arc length at the start of the current segment
+    for (std::size_t i = 0; i + 1 < points.size() && resampled.size() < horizon; ++i)
     {
         const Eigen::Vector3d delta = points[i + 1] - points[i];
         const double length = delta.norm();
-        while (length > 0.0 && next <= travelled + length)
+        while (length > 0.0 && resampled.size() < horizon &&
+               static_cast<double>(k) * referenceSpacing_ <= travelled + length)
         {
-            resampled.push_back(points[i] + delta * ((next - travelled) / length));
-            next += referenceSpacing_;
+            resampled.push_back(points[i] +
+                                delta * ((static_cast<double>(k) * referenceSpacing_ - travelled) / length));
+            ++k;
         }
         travelled += length;
     }
-    if ((resampled.back() - points.back()).norm() > 1e-9)
+    if (resampled.size() < horizon && (resampled.back() - points.back()).norm() > 1e-9)
         resampled.push_back(points.back());
     return resampled;
 }

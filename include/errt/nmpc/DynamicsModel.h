@@ -23,7 +23,7 @@ namespace errt
      * - the discrete step zeta and its exact Jacobians d zeta/dx and d zeta/du (the solver never differentiates
      *   numerically);
      * - optionally the exact second derivatives, contracted with a weight vector (sum_i w_i d^2 zeta_i); without
-     *   them the solver falls back to a limited-memory quasi-Newton Hessian;
+     *   them set NmpcOptions::hessian to GaussNewton or LimitedMemory (the default, Exact, is refused);
      * - optionally the sparsity of those derivatives, so that the solver only stores and factorizes structural
      *   non-zeros (the default says "dense", which is always correct but slower);
      * - the reference state for a position on the path (the paper's [p, 0, ..., 0]).

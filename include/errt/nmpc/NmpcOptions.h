@@ -12,10 +12,11 @@ namespace errt
     /**
      * @brief Settings of the NMPC actuation problem (paper eq. 8-9) and of its Ipopt solve.
      *
-     * The defaults are the paper's planning NMPC for the UAV model: n_p = 50, Ts = 0.5 s,
-     * Q_x = diag(30, 30, 30, 2, 2, 2, 4, 4), Q_u = Q_du = diag(2, 2, 2), u_ref = [9.81, 0, 0],
-     * T in [5, 13.5], phi_ref and theta_ref in [-0.7, 0.7]. Weights are diagonal matrices given by their
-     * diagonals. Dimensions must match the DynamicsModel the solver uses (checked by isValid(model, error)).
+     * The defaults: n_p = 50, Ts = 0.5 s and u_ref = [9.81, 0, 0] from the paper; the weights
+     * Q_x = diag(30, 30, 30, 2, 2, 2, 4, 4), Q_u = Q_du = diag(2, 2, 2) and the bounds T in [5, 13.5],
+     * phi_ref and theta_ref in [-0.7, 0.7] from the authors' planning NMPC (the paper gives no values). Weights are
+     * diagonal matrices given by their diagonals. Dimensions must match the DynamicsModel the solver uses (checked by
+     * isValid(model, error)).
      */
     struct NmpcOptions
     {
@@ -118,7 +119,10 @@ namespace errt
         int printLevel{0};
         /**
          * @brief Further Ipopt options by name, values as text, applied after the ones above (advanced). An unknown
-         *        name or a malformed value makes NmpcSolver's constructor and setOptions() throw.
+         *        name or a malformed value makes NmpcSolver's constructor and setOptions() throw, and setOptions()
+         *        then keeps the previous options; `mu_init` and `warm_start_init_point` are set at every solve
+         *        (initialBarrier, warmStartBarrier, warmStartMultipliers) and refused here. An option left out of a
+         *        later setOptions() returns to Ipopt's default.
          */
         std::map<std::string, std::string> ipoptOptions;
 

@@ -10,9 +10,11 @@ namespace errt
     /**
      * @brief The result of one NMPC solve: status, effort, costs and the predicted trajectory.
      *
-     * Whatever the status, inputs, states, cost and actuationCost are defined (finite): on a failed solve they
-     * come from the solver's last iterate projected onto the input bounds (or, if that is not finite, from the
-     * initial guess), see docs/nmpc.md. Check succeeded() before trusting them as optimal.
+     * Whatever the status, the inputs are finite and within the bounds and actuationCost is finite and >= 0: on a
+     * failed solve the inputs come from the solver's last iterate projected onto the bounds (or, if that is not
+     * finite, from the initial guess), and states, cost and actuationCost are computed from them. The states are
+     * finite unless the model's step() is not (then cost is the largest double), see docs/nmpc.md. Check
+     * succeeded() before trusting them as optimal.
      */
     struct NmpcSummary
     {
@@ -64,6 +66,9 @@ namespace errt
 
         /** @brief True for Success and AcceptableLevel. */
         bool succeeded() const;
+
+        /** @brief True when @p status is Success or AcceptableLevel (a converged solve). */
+        static bool isSuccess(Status status);
 
         /** @brief One line: status, iterations, time, J_nmpc and J_a. */
         std::string briefReport() const;

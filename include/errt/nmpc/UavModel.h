@@ -34,7 +34,8 @@ namespace errt
     class UavModel : public DynamicsModel
     {
     public:
-        /** @brief The model's physical constants (defaults from the paper's planning NMPC). */
+        /** @brief The model's physical constants (defaults from the authors' planning NMPC; the paper gives the
+         *  model, not its constants). */
         struct Parameters
         {
             /** @brief Gravitational acceleration g [m/s^2]. */

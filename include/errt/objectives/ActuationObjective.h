@@ -67,7 +67,8 @@ namespace errt
          */
         ompl::base::Cost pathActuation(const ompl::geometric::PathGeometric &path) const;
 
-        /** @brief The NMPC references for @p path: its positions, resampled if getReferenceSpacing() > 0. */
+        /** @brief The NMPC references for @p path: its positions, resampled if getReferenceSpacing() > 0 (then at
+         *  most the solver's n_p points, all the solver uses). */
         std::vector<Eigen::Vector3d> referencePositions(const ompl::geometric::PathGeometric &path) const;
 
         /** @brief Set the measured state the vehicle starts in. */

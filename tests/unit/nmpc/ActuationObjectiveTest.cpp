@@ -95,6 +95,16 @@ TEST(ActuationObjective, ResamplesAtTheReferenceSpacing)
         EXPECT_NEAR((r[i + 1] - r[i]).norm(), i + 2 < r.size() ? 0.75 : 0.1, 1e-9);
     EXPECT_LT((r.back() - Eigen::Vector3d(3, 1.6, 1)).norm(), 1e-12);
     EXPECT_THROW(objective.setReferenceSpacing(-1), errt::Exception);
+    // A spacing tiny against the path gives the n_p references the solver uses (once 46 million points, and
+    // 1e-17 m never ended), and the solve still works.
+    const unsigned int horizon = objective.getSolver()->getOptions().horizon;
+    for (const double tiny : {1e-7, 1e-17})
+    {
+        objective.setReferenceSpacing(tiny);
+        const std::vector<Eigen::Vector3d> few = objective.referencePositions(path);
+        EXPECT_EQ(few.size(), horizon) << tiny;
+    }
+    EXPECT_TRUE(objective.solvePath(path).succeeded());
 }
 
 TEST(ActuationObjective, RejectsBadInput)

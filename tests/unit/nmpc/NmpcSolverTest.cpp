@@ -309,6 +309,50 @@ TEST(NmpcSolver, BadInputGivesAClearError)
     EXPECT_TRUE(solver.solve({{0, 0, 1}}, x0).succeeded());
 }
 
+TEST(NmpcSolver, SetOptionsIsAllOrNothingAndForgetsExtraIpoptOptions)
+{
+    errt::NmpcSolver solver(uav());
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1});
+    const auto path = turnPath({0, 0, 1}, 0.75, 12, 30);
+    const errt::NmpcSummary reference = solver.solve(path, x0);
+    ASSERT_TRUE(reference.succeeded());
+    ASSERT_GT(reference.iterations, 2u);
+
+    // A rejected option changes nothing: not the options reported, not the solves.
+    errt::NmpcOptions bad;
+    bad.maxIterations = 2;
+    bad.ipoptOptions["no_such_option"] = "1";
+    EXPECT_THROW(solver.setOptions(bad), errt::Exception);
+    EXPECT_EQ(solver.getOptions().maxIterations, 100u);
+    solver.clearWarmStart();
+    const errt::NmpcSummary after = solver.solve(path, x0);
+    EXPECT_EQ(after.status, reference.status);
+    EXPECT_EQ(after.iterations, reference.iterations);
+
+    // An extra Ipopt option applies while it is given, and is gone once it is left out.
+    errt::NmpcOptions limited;
+    limited.ipoptOptions["max_cpu_time"] = "1e-9";
+    solver.setOptions(limited);
+    solver.clearWarmStart();
+    EXPECT_EQ(solver.solve(path, x0).status, errt::NmpcSummary::Status::TimeLimit);
+    solver.setOptions(errt::NmpcOptions());
+    solver.clearWarmStart();
+    EXPECT_EQ(solver.solve(path, x0).iterations, reference.iterations);
+
+    // The options NmpcSolver sets at every solve are refused by name.
+    errt::NmpcOptions reserved;
+    reserved.ipoptOptions["mu_init"] = "0.1";
+    try
+    {
+        solver.setOptions(reserved);
+        ADD_FAILURE() << "mu_init accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("initialBarrier"), std::string::npos) << e.what();
+    }
+}
+
 TEST(NmpcSolver, IterationLimitIsFlaggedWithADefinedCost)
 {
     errt::NmpcOptions o;

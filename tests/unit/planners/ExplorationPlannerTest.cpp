@@ -275,6 +275,35 @@ TEST(ExplorationEvaluator, WithALargeGainWeightTheHighestGainPathWins)
     EXPECT_EQ(evaluator.getEvaluations()[static_cast<std::size_t>(evaluator.getSelected())].gain, most);
 }
 
+TEST(ExplorationEvaluator, SolvesThatDoNotConvergeAreExcluded)
+{
+    // One Ipopt iteration cannot converge: every solve ends at the iteration limit with the last iterate's J_a, a
+    // number that is not the optimal actuation. Such candidates are Failed (cost NaN), never selected.
+    const Cave cave(1);
+    std::vector<errt::Candidate> candidates = candidatesOf(cave, 3);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    EvaluationSetup setup(cave, 20);
+    errt::NmpcOptions one = setup.solver->getOptions();
+    one.maxIterations = 1;
+    const auto limited = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), one);
+    errt::ExplorationEvaluator evaluator(setup.gain, limited, x0);
+    evaluator.evaluate(candidates);
+    std::size_t failed = 0;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+        const auto &e = evaluator.getEvaluations()[i];
+        EXPECT_NE(e.state, errt::ExplorationEvaluator::State::Solved) << "candidate " << i;
+        if (e.state == errt::ExplorationEvaluator::State::Failed)
+        {
+            ++failed;
+            EXPECT_EQ(e.nmpcStatus, errt::NmpcSummary::Status::IterationLimit) << "candidate " << i;
+            EXPECT_TRUE(std::isnan(candidates[i].cost)) << "candidate " << i;
+        }
+    }
+    EXPECT_GT(failed, 0u);
+    EXPECT_EQ(evaluator.getSelected(), -1);
+}
+
 TEST(ExplorationEvaluator, RejectsBadInput)
 {
     const Cave cave(1);

@@ -71,7 +71,8 @@ namespace errt
             NoGain,      ///< nu == 0: excluded (cost NaN)
             Pruned,      ///< NMPC not solved: the lower bound already exceeds the best total (cost +infinity)
             Solved,      ///< NMPC solved: total is defined
-            Failed,      ///< NMPC returned a non-finite or negative J_a: excluded (cost NaN)
+            Failed,      ///< NMPC did not converge (status not Success / AcceptableLevel) or gave a non-finite or
+                         ///< negative J_a: excluded (cost NaN)
             Interrupted  ///< NMPC not solved: the termination condition fired first (cost NaN, Candidate::interrupted)
         };
 
