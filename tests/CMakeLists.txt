@@ -128,7 +128,7 @@ target_link_libraries(test_bench PRIVATE yaml-cpp)
 target_compile_definitions(test_bench PRIVATE ERRT_SNAPSHOT_DIR="${PROJECT_SOURCE_DIR}/benchmarks/data"
   ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # `errt bench planning` end to end: a tiny OMPL Benchmark, its .log parsed (tests/cli/BenchPlanningCliTest.cmake).
-foreach(case log snapshots bad_input)
+foreach(case log snapshots deterministic bad_input)
   add_test(NAME cli_bench_planning_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DCASE=${case}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench_planning_${case}

@@ -27,6 +27,7 @@
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/NBVPlanner.h>
+#include <errt/planners/SeededRRTstar.h>
 #include <errt/planners/TrajectoryImprover.h>
 
 #include <CLI/CLI.hpp>
@@ -85,11 +86,11 @@ namespace
     };
 
     /** OMPL's RRTstar, stopped after a fixed number of iterations per solve() (or by the termination condition). */
-    class IterationBoundedRRTstar : public og::RRTstar
+    class IterationBoundedRRTstar : public errt::SeededRRTstar
     {
     public:
-        IterationBoundedRRTstar(const ob::SpaceInformationPtr &si, unsigned int iterations)
-            : og::RRTstar(si), iterationLimit_(iterations)
+        IterationBoundedRRTstar(const ob::SpaceInformationPtr &si, unsigned int iterations, std::uint_fast32_t seed)
+            : errt::SeededRRTstar(si, seed), iterationLimit_(iterations)
         {
             setName("RRTstar");
             params().declareParam<unsigned int>(
@@ -341,11 +342,15 @@ namespace
             benchmark.addExperimentParameter("explored", "REAL", real(snapshot.explored));
             benchmark.addExperimentParameter("goals", "INTEGER", std::to_string(setup.goals.goals.size()));
             benchmark.addExperimentParameter("iterations", "INTEGER", std::to_string(parameters.iter));
+            // Every planner's own random choices come from --seed too (the space's samplers already do): the same
+            // seed gives the same runs. Each planner keeps its stream across the runs, so the runs differ.
+            const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
             for (const std::string &name : args.planners)
             {
                 if (name == "errt" || name == "errt_nonmpc")
                 {
                     auto planner = std::make_shared<errt::ERRT>(si);
+                    planner->setLocalSeed(seed);
                     errt::ExplorationProblem::Parameters p = parameters;
                     if (name == "errt")
                     {
@@ -382,12 +387,16 @@ namespace
                 }
                 else if (name == "rrtstar")
                 {
-                    auto planner = std::make_shared<IterationBoundedRRTstar>(si, parameters.iter);
+                    auto planner = std::make_shared<IterationBoundedRRTstar>(si, parameters.iter, seed);
                     planner->setRange(parameters.range);
                     benchmark.addPlanner(planner);
                 }
                 else
-                    benchmark.addPlanner(std::make_shared<errt::NBVPlanner>(si, setup.visibility));
+                {
+                    auto planner = std::make_shared<errt::NBVPlanner>(si, setup.visibility);
+                    planner->setSeed(seed);
+                    benchmark.addPlanner(planner);
+                }
             }
             const auto region = setup.goalRegion;
             benchmark.setPreRunEvent([region](const ob::PlannerPtr &) { region->resetSampling(); });

@@ -166,6 +166,19 @@ elseif(CASE STREQUAL "snapshots")
   if(EXISTS "${WORK}/out/planning.db")
     message(FATAL_ERROR "--no-database wrote a database")
   endif()
+elseif(CASE STREQUAL "deterministic")
+  # The same --seed gives the same runs for every planner (their own random choices included): the summary
+  # tables of two invocations agree but for the time column.
+  foreach(k 1 2)
+    run(ok bench planning --runs 3 --iterations 300 --goals 8 --snapshots cave30 --quiet --no-database
+        --out "${WORK}/out${k}")
+    string(REGEX REPLACE "([0-9]+/[0-9]+) +[0-9.]+ " "\\1 " table${k} "${OUT}")
+    string(REGEX REPLACE "log [^\n]*\n" "" table${k} "${table${k}}")
+  endforeach()
+  expect_match("${table1}" "geometric_NBVP +3/3")
+  if(NOT table1 STREQUAL table2)
+    message(FATAL_ERROR "two runs with the same seed differ:\n${table1}\n---\n${table2}")
+  endif()
 elseif(CASE STREQUAL "bad_input")
   run("--snapshots: unknown snapshot 'cave99'; .* lists: cave10, cave30, cave60"
       bench planning --snapshots cave99 --out "${WORK}/out")
