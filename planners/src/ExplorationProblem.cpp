@@ -8,6 +8,7 @@
 #include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/planners/TrajectoryImprover.h>
 #include <errt/planners/FrontierSelector.h>
 #include <errt/planners/NBVPlanner.h>
@@ -102,21 +103,10 @@ namespace
         std::shared_ptr<errt::ExplorationObjective> objective;
     };
 
-    /** A RealVectorStateSampler with its own seed (OMPL's samplers otherwise draw from the process-wide sequence). */
-    class SeededRealVectorSampler : public ob::RealVectorStateSampler
-    {
-    public:
-        SeededRealVectorSampler(const ob::StateSpace *space, std::uint_fast32_t seed)
-            : ob::RealVectorStateSampler(space)
-        {
-            rng_.setLocalSeed(seed);
-        }
-    };
-
     /**
      * Check the arguments, then build the snapshot at g_res, the space information over the bounds, the start, the
      * sensor visibility, the goals and the information gain. The space's state samplers are seeded with the call's
-     * seed (SeededRealVectorSampler), the planners with setLocalSeed(): no process-wide RNG state is touched.
+     * seed (errt::SeededRealVectorSampler), the planners with setLocalSeed(): no process-wide RNG state is touched.
      */
     Construction construct(const std::shared_ptr<const octomap::OcTree> &tree, const errt::Bounds &bounds,
                            const Eigen::VectorXd &state, const errt::ExplorationParameters &parameters,
@@ -147,8 +137,7 @@ namespace
 
         // The call's own seed for the state samplers (no process-wide seeding: concurrent calls stay reproducible).
         const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
-        c.space->setStateSamplerAllocator(
-            [seed](const ob::StateSpace *space) { return std::make_shared<SeededRealVectorSampler>(space, seed); });
+        errt::SeededRealVectorSampler::seedSpace(c.space, seed);
 
         c.si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(c.si, c.map));
         c.si->setMotionValidator(std::make_shared<errt::VoxelMotionValidator>(c.si, c.map));
@@ -443,7 +432,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         {
             result.outcome = Outcome::NoCandidate;
             result.message = "no candidate: none of " + std::to_string(goals.goals.size()) +
-                             " goals was reached with a path that sees unknown space";
+                             " goals was reached with a path that sees unknown space and has a converged NMPC solve";
         }
     }
     result.times.total = secondsSince(start);

@@ -979,17 +979,17 @@ void errt::cli::registerBenchExplorationCommand(CLI::App &bench)
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--seed-base", args->seedBase, "Seed of the first run (seeds S .. S + runs - 1)")
-        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     cmd->add_option("--shard", args->shard,
                     "Run only shard I of N: the runs whose index modulo N is I - 1 (join with `errt bench merge`)")
         ->capture_default_str();
     args->timeLimitOption =
         cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s] (default: the tuning's, 1200 s)");
-    args->planningChargeOption =
-        cmd->add_option("--planning-charge", args->planningCharge,
-                        "Planning seconds charged to the mission clock per call (default: measured); fixed, it makes "
-                        "every mission time reproducible");
+    args->planningChargeOption = cmd->add_option(
+        "--planning-charge", args->planningCharge,
+        "Planning seconds charged to the mission clock per call (default: the tuning's, measured); fixed, it makes "
+        "every mission time reproducible");
     cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
     cmd->add_flag("--keep-runs", args->keepRuns, "Also write each run's mission folder under OUT/runs/");
     cmd->add_flag("--no-plots", args->noPlots, "Do not draw the figures");

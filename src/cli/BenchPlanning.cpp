@@ -28,6 +28,7 @@
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/NBVPlanner.h>
 #include <errt/planners/SeededRRTstar.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/planners/TrajectoryImprover.h>
 
 #include <CLI/CLI.hpp>
@@ -49,6 +50,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -342,8 +344,8 @@ namespace
             benchmark.addExperimentParameter("explored", "REAL", real(snapshot.explored));
             benchmark.addExperimentParameter("goals", "INTEGER", std::to_string(setup.goals.goals.size()));
             benchmark.addExperimentParameter("iterations", "INTEGER", std::to_string(parameters.iter));
-            // Every planner's own random choices come from --seed too (the space's samplers already do): the same
-            // seed gives the same runs. Each planner keeps its stream across the runs, so the runs differ.
+            // Every planner's own random choices come from --seed too (the space's samplers already do); the
+            // pre-run event below gives run k the seed after k (seed + k): the runs differ, and the benchmark repeats.
             const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
             for (const std::string &name : args.planners)
             {
@@ -399,7 +401,21 @@ namespace
                 }
             }
             const auto region = setup.goalRegion;
-            benchmark.setPreRunEvent([region](const ob::PlannerPtr &) { region->resetSampling(); });
+            const ob::StateSpacePtr space = si->getStateSpace();
+            auto runsSoFar = std::make_shared<std::map<const ob::Planner *, std::uint64_t>>();
+            benchmark.setPreRunEvent([region, space, seed, runsSoFar](const ob::PlannerPtr &planner) {
+                region->resetSampling();
+                // Seeds stay in [1, 2^32 - 1] (NBVPlanner's range).
+                const std::uint64_t run = (*runsSoFar)[planner.get()]++;
+                const auto runSeed = static_cast<std::uint_fast32_t>((seed - 1 + run) % 0xffffffffULL + 1);
+                errt::SeededRealVectorSampler::seedSpace(space, runSeed);
+                if (auto *e = dynamic_cast<errt::ERRT *>(planner.get()))
+                    e->setLocalSeed(runSeed);
+                else if (auto *r = dynamic_cast<errt::SeededRRTstar *>(planner.get()))
+                    r->setLocalSeed(runSeed);
+                else if (auto *n = dynamic_cast<errt::NBVPlanner *>(planner.get()))
+                    n->setSeed(runSeed);
+            });
             const double spacing = parameters.interpolationSpacing;
             benchmark.setPostRunEvent(
                 [scoring, spacing](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run) {

@@ -199,7 +199,7 @@ void errt::cli::registerExploreCommand(CLI::App &app)
     cmd->add_option("--resolution", args->resolution,
                     "Grid the mission plans and simulates on [m] (default: the world's own)");
     cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")
-        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
     args->timeLimitOption =

@@ -79,6 +79,10 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
                  const std::string name = entry.first.as<std::string>();
                  if (!entry.second.IsScalar())
                      throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) + ": expected a single value");
+                 if (name == "mu_init" || name == "warm_start_init_point")
+                     throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
+                                    ": set at every solve; use solver.initial_barrier, solver.warm_start_barrier "
+                                    "or solver.warm_start_multipliers");
                  o.ipoptOptions[name] = entry.second.Scalar();
              }
          }},

@@ -205,7 +205,7 @@ void errt::cli::registerWorldCommand(CLI::App &app)
     const CLI::Validator anyInt =
         errt::cli::integerIn(std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), false);
     cave->add_option("--seed", caveArgs->seed, "Random seed; the same seed gives the same file")
-        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max()))
+        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     cave->add_option("--out", caveArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")->required();
     cave->add_option("--preset", caveArgs->preset,
@@ -244,7 +244,7 @@ void errt::cli::registerWorldCommand(CLI::App &app)
         ->transform(anyInt)
         ->capture_default_str();
     importCmd->add_option("--max-voxels", importArgs->maxVoxels, "Largest grid the import may allocate")
-        ->transform(errt::cli::integerIn(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()))
+        ->transform(errt::cli::integerIn(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     importCmd->add_option("--out", importArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")
         ->required();

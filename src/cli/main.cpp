@@ -38,7 +38,9 @@ namespace
     void printAllHelp(const CLI::App &app, const std::string &parents)
     {
         const std::string name = parents.empty() ? app.get_name() : parents + " " + app.get_name();
-        std::cout << (parents.empty() ? "" : "\n== " + name + " ==\n") << app.help(parents);
+        // The formatter, not App::help(), which would hand over to the subcommand on the command line.
+        std::cout << (parents.empty() ? "" : "\n== " + name + " ==\n")
+                  << app.get_formatter()->make_help(&app, name, CLI::AppFormatMode::Normal);
         for (const CLI::App *sub : app.get_subcommands([](const CLI::App *) { return true; }))
             printAllHelp(*sub, name);
     }

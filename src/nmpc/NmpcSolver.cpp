@@ -428,7 +428,8 @@ private:
             if (name == "mu_init" || name == "warm_start_init_point")
                 throw Exception("NmpcSolver: Ipopt option '" + name +
                                 "' is set at every solve; use NmpcOptions::initialBarrier / warmStartBarrier / "
-                                "warmStartMultipliers");
+                                "warmStartMultipliers (YAML solver.initial_barrier, warm_start_barrier, "
+                                "warm_start_multipliers)");
             ok &= setIpoptOption(name, value);
         }
         if (!ok)

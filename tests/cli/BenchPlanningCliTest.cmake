@@ -179,6 +179,28 @@ elseif(CASE STREQUAL "deterministic")
   if(NOT table1 STREQUAL table2)
     message(FATAL_ERROR "two runs with the same seed differ:\n${table1}\n---\n${table2}")
   endif()
+  # Within one invocation the runs differ (run k is seeded with seed + k): ERRT's and RRT*'s trees are not the
+  # same three times (once every run replayed the first).
+  find_program(PYTHON3 python3 REQUIRED)
+  execute_process(COMMAND "${PYTHON3}" -c [=[
+import sys
+lines = open(sys.argv[1]).read().split('\n')
+for planner in ('geometric_ERRT', 'geometric_RRTstar'):
+    i = lines.index(planner)
+    while not lines[i].endswith('properties for each run'):
+        i += 1
+    m = int(lines[i].split()[0])
+    names = lines[i + 1:i + 1 + m]
+    runs = int(lines[i + 1 + m].split()[0])
+    column = names.index('graph states INTEGER')
+    states = {lines[i + 2 + m + r].split(';')[column].strip() for r in range(runs)}
+    if len(states) < 2:
+        sys.exit('%s: every run has %s tree states' % (planner, states.pop()))
+print('ok')
+]=] "${WORK}/out1/planning_cave30.log" RESULT_VARIABLE rc OUTPUT_VARIABLE checked ERROR_VARIABLE why)
+  if(NOT rc EQUAL 0 OR NOT checked MATCHES "^ok")
+    message(FATAL_ERROR "the runs of one invocation are all alike: ${why}${checked}")
+  endif()
 elseif(CASE STREQUAL "bad_input")
   run("--snapshots: unknown snapshot 'cave99'; .* lists: cave10, cave30, cave60"
       bench planning --snapshots cave99 --out "${WORK}/out")

@@ -167,6 +167,9 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   run(".*horizon.yaml:1: key 'n_p': 0 is too small; expected an integer >= 1" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/horizon.yaml")
   run(".*ts.yaml: sampling time Ts must be > 0, got -0.5" nmpc --path "${WORK}/line.csv" --config "${WORK}/ts.yaml")
+  file(WRITE "${WORK}/mu.yaml" "solver:\n  ipopt:\n    mu_init: 0.1\n")
+  run(".*mu.yaml:3: key 'solver.ipopt.mu_init': set at every solve; use solver.initial_barrier" nmpc
+      --path "${WORK}/line.csv" --config "${WORK}/mu.yaml")
   run("cannot read config file '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
 elseif(CASE STREQUAL "world_bad_input")
   bad_octomap_files()

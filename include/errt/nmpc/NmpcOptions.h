@@ -61,7 +61,7 @@ namespace errt
             Mumps
         };
 
-        /** @brief Default options (the paper's UAV planning NMPC). */
+        /** @brief Default options for the UAV model (see the class description for their sources). */
         NmpcOptions();
 
         /** @brief Prediction horizon n_p (>= 1): number of inputs and of path references. */

@@ -2,7 +2,6 @@
 // termination, and the goal-sampling parameters of ExplorationProblem, on the paper cave.
 
 #include "PlannerTestSetup.h"
-#include "SeededSampler.h"
 
 #include "OmplLogCapture.h"
 
@@ -19,6 +18,7 @@
 #include <errt/planners/ExplorationEvaluator.h>
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
 #include <errt/world/CaveGenerator.h>
@@ -256,7 +256,7 @@ TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidate
 {
     const Cave cave(1);
     CaveSetup setup(cave, 20);
-    errt::test::seedStateSamplers(setup.si->getStateSpace(), 31);
+    errt::SeededRealVectorSampler::seedSpace(setup.si->getStateSpace(), 31);
     const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
     auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, 3.0);
     const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);

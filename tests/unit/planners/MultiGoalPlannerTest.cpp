@@ -1,6 +1,5 @@
 // ERRT with a MultiGoalRegion on hand-built octree maps.
 
-#include "SeededSampler.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -8,6 +7,7 @@
 #include <errt/map/VoxelMotionValidator.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -388,7 +388,7 @@ TEST(ERRTMultiGoal, ClearReplaysTheTreeWithASeededSampler)
 {
     ompl::RNG::setSeed(5);
     Map map;
-    errt::test::seedStateSamplers(map.si->getStateSpace(), 11);
+    errt::SeededRealVectorSampler::seedSpace(map.si->getStateSpace(), 11);
     map.addDefaultGoals();
     auto planner = makePlanner(map, 400);  // no setLocalSeed: the goal bias keeps the seed drawn at construction
     ASSERT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);

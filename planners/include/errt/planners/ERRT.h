@@ -33,17 +33,18 @@ namespace errt
      * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
      * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
      * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
-     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Two of them act on
+     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Three of them act on
      * the planner itself as well: `seed` set through params() also seeds the planner's own random choices
-     * (setLocalSeed()), and when the problem's objective is an errt::ExplorationObjective whose weights differ from
-     * `K_d`, `K_nu`, `K_a`, solve() warns (the objective's weights rank the candidates). Setting a value
-     * outside its interval through params() fails (setParam() returns false, a warning names the parameter and
-     * its bound, the value is unchanged); the C++ setters throw errt::Exception.
+     * (setLocalSeed()), `pruning` switches the lower-bound pruning of the objective-driven evaluation, and when the
+     * problem's objective is an errt::ExplorationObjective whose weights differ from `K_d`, `K_nu`, `K_a`, solve()
+     * warns (the objective's weights rank the candidates). Setting a value outside its interval through params() fails
+     * (setParam() returns false, a warning names the parameter and its bound, the value is unchanged); the C++ setters
+     * throw errt::Exception.
      *
      * Termination: the condition given to solve() bounds the tree (with `iter`) and is checked again between the
      * candidates of the later stages: once it has fired, at least one reached candidate is still improved and
-     * evaluated, the others are marked Candidate::interrupted, and the best candidate evaluated so far is
-     * selected.
+     * evaluated, the others that could still win are marked Candidate::interrupted (pruned ones stay pruned), and
+     * the best candidate evaluated so far is selected.
      * @par External documentation
      * B. Lindqvist, A. Agha-mohammadi and G. Nikolakopoulos, Exploration-RRT: A multi-objective Path Planning
      * and Exploration Framework for Unknown and Unstructured Environments, IEEE/RSJ International Conference on
@@ -137,9 +138,9 @@ namespace errt
 
         /**
          * @brief Replace the candidate evaluator; an empty function restores the default: with an
-         * errt::ExplorationObjective as the problem's objective its path-level totals (nu == 0 excluded, exact
-         * lower-bound pruning of NMPC solves, the termination condition checked before each solve), else
-         * cost = length.
+         * errt::ExplorationObjective as the problem's objective its path-level totals (nu == 0 and non-converged
+         * NMPC solves excluded, exact lower-bound pruning of NMPC solves unless the `pruning` parameter is 0, the
+         * termination condition checked before each solve), else cost = length.
          */
         void setCandidateEvaluator(CandidateEvaluator evaluator);
         /** @brief As setCandidateEvaluator(), for an evaluator that takes the termination condition. */

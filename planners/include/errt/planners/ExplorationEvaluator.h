@@ -43,8 +43,8 @@ namespace errt
      * the reverse); which candidates are solved depends only on p, so the evaluation is deterministic.
      *
      * A pruned candidate's Candidate::cost is +infinity (its Evaluation says it was not solved and gives its
-     * lower bound). NMPC failures do not exclude a candidate: the solver's defined J_a is used and its status is
-     * recorded (see NmpcSummary).
+     * lower bound). A candidate whose NMPC solve did not converge is Failed (cost NaN): J_a is the actuation of the
+     * optimal inputs, which a failed solve does not give (its status is recorded, see NmpcSummary).
      *
      * Not thread-safe (one NMPC solver); evaluate() may be called repeatedly, each call replaces the results.
      */

@@ -76,7 +76,8 @@ namespace errt
         {
             Selected,             ///< a candidate was selected (PlannerStatus::EXACT_SOLUTION)
             ExplorationComplete,  ///< no free point of the map sees unknown space (GoalGenerator::NoGoalExists)
-            NoCandidate,          ///< goals exist, but none was reached or every reached one sees nothing new
+            NoCandidate,          ///< goals exist, but none was reached, or every reached one sees nothing new or
+                                  ///< failed its NMPC solve
             InvalidStart          ///< the robot is outside the bounds, in collision or in unknown space
         };
 

@@ -19,5 +19,8 @@ namespace errt
         {
             rng_.setLocalSeed(seed);
         }
+
+        /** @brief Seed the random choices again (e.g. for the next run of a benchmark). */
+        void setLocalSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
     };
 }  // namespace errt
