@@ -344,15 +344,14 @@ namespace
             benchmark.addExperimentParameter("explored", "REAL", real(snapshot.explored));
             benchmark.addExperimentParameter("goals", "INTEGER", std::to_string(setup.goals.goals.size()));
             benchmark.addExperimentParameter("iterations", "INTEGER", std::to_string(parameters.iter));
-            // Every planner's own random choices come from --seed too (the space's samplers already do); the
-            // pre-run event below gives run k the seed after k (seed + k): the runs differ, and the benchmark repeats.
+            // Run k of every planner is seeded with seed + k by the pre-run event below (the space's samplers and the
+            // planner's own random choices): the runs differ, and the benchmark repeats.
             const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
             for (const std::string &name : args.planners)
             {
                 if (name == "errt" || name == "errt_nonmpc")
                 {
                     auto planner = std::make_shared<errt::ERRT>(si);
-                    planner->setLocalSeed(seed);
                     errt::ExplorationProblem::Parameters p = parameters;
                     if (name == "errt")
                     {
@@ -394,11 +393,7 @@ namespace
                     benchmark.addPlanner(planner);
                 }
                 else
-                {
-                    auto planner = std::make_shared<errt::NBVPlanner>(si, setup.visibility);
-                    planner->setSeed(seed);
-                    benchmark.addPlanner(planner);
-                }
+                    benchmark.addPlanner(std::make_shared<errt::NBVPlanner>(si, setup.visibility));
             }
             const auto region = setup.goalRegion;
             const ob::StateSpacePtr space = si->getStateSpace();

@@ -59,13 +59,6 @@ namespace
                std::to_string(args.seed);
     }
 
-    std::string fixed1(double value)
-    {
-        std::ostringstream s;
-        s << std::fixed << std::setprecision(1) << value;
-        return s.str();
-    }
-
     bool given(const CLI::Option *option)
     {
         return option != nullptr && option->count() > 0;
@@ -160,16 +153,6 @@ namespace
         if (!args.noPlots)
             plotError = errt::cli::plotMission(out);
 
-        std::cout << std::fixed << std::setprecision(1) << "outcome " << errt::toString(summary.outcome) << ": "
-                  << summary.message << "\n"
-                  << "coverage " << 100.0 * summary.coverageFinal << " % of " << summary.discoverableVoxels
-                  << " discoverable voxels; mission " << summary.missionTime << " s (flight " << summary.flightTime
-                  << " s, planning " << summary.planningTime << " s"
-                  << (options.planningCharge >= 0.0
-                          ? " measured, " + fixed1(summary.chargedPlanningTime) + " s charged,"
-                          : std::string())
-                  << " in " << summary.planningCalls << " calls, p50 " << std::setprecision(3)
-                  << summary.planningTimeP50 << " s); distance " << std::setprecision(1) << summary.distance << " m\n";
         const auto figure = [](double v, const char *unit) {
             std::ostringstream s;
             if (std::isfinite(v))
@@ -178,6 +161,16 @@ namespace
                 s << "not reached";
             return s.str();
         };
+        std::cout << std::fixed << std::setprecision(1) << "outcome " << errt::toString(summary.outcome) << ": "
+                  << summary.message << "\n"
+                  << "coverage " << 100.0 * summary.coverageFinal << " % of " << summary.discoverableVoxels
+                  << " discoverable voxels; mission " << summary.missionTime << " s (flight " << summary.flightTime
+                  << " s, planning " << summary.planningTime << " s"
+                  << (options.planningCharge >= 0.0
+                          ? " measured, " + figure(summary.chargedPlanningTime, "s") + " charged,"
+                          : std::string())
+                  << " in " << summary.planningCalls << " calls, p50 " << std::setprecision(3)
+                  << summary.planningTimeP50 << " s); distance " << std::setprecision(1) << summary.distance << " m\n";
         std::cout << "90 %: " << figure(summary.timeTo90, "s") << ", " << figure(summary.distanceTo90, "m")
                   << "; 100 %: " << figure(summary.timeTo100, "s") << ", " << figure(summary.distanceTo100, "m")
                   << "\nresults in " << out
