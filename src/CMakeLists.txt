@@ -55,6 +55,8 @@ target_include_directories(errt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planners/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Internal headers shared by the modules (common/): never installed.
+target_include_directories(errt PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # assimp reads mesh worlds (world/MeshImporter.cpp) and is private: no public header includes it. Consumers of
 # the shared library need nothing of it; a static library's link interface names assimp::assimp, so then the
 # installed package finds it too (errtPrivateDependencies.cmake, included by errtDependencies.cmake).

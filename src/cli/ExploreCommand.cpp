@@ -1,5 +1,6 @@
 // `errt explore`: an exploration mission in simulation, with its results and pictures.
 
+#include "common/MessageText.h"
 #include "CliError.h"
 #include "Commands.h"
 #include "IntegerOption.h"
@@ -24,6 +25,8 @@
 #include <string>
 #include <unistd.h>
 #include <vector>
+
+using errt::detail::numberText;
 
 namespace
 {
@@ -69,7 +72,7 @@ namespace
         // NaN passes CLI::NonNegativeNumber, and its message prints DBL_MAX in full: checked here instead.
         errt::cli::require(
             std::isfinite(args.resolution) && args.resolution >= 0.0,
-            "--resolution: " + std::to_string(args.resolution) + " must be a finite number >= 0 (0: the world's own)");
+            "--resolution: " + numberText(args.resolution) + " must be a finite number >= 0 (0: the world's own)");
         std::optional<Eigen::Vector3d> start;
         if (!args.start.empty())
             start = Eigen::Vector3d(args.start[0], args.start[1], args.start[2]);

@@ -1,5 +1,6 @@
 // `errt world generate cave`, `errt world import` and `errt world info`: ground-truth worlds as OctoMap files.
 
+#include "common/MessageText.h"
 #include "CliError.h"
 #include "Commands.h"
 #include "IntegerOption.h"
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+using errt::detail::pointText;
 
 namespace
 {
@@ -56,13 +59,6 @@ namespace
         bool json{false};
     };
 
-    std::string point(const Eigen::Vector3d &p)
-    {
-        std::ostringstream ss;
-        ss << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-        return ss.str();
-    }
-
     void generateCave(const GenerateCaveArgs &args)
     {
         errt::CaveOptions options = args.preset == "large" ? errt::CaveOptions::largeBenchmark(args.seed)
@@ -83,7 +79,7 @@ namespace
             const errt::VoxelCounts &c = world.counts();
             std::cout << "wrote " << args.out << ": " << world.description() << "; " << world.dims().x() << " x "
                       << world.dims().y() << " x " << world.dims().z() << " voxels, " << c.free << " free, "
-                      << c.occupied << " occupied; start " << point(*world.start()) << std::endl;
+                      << c.occupied << " occupied; start " << pointText(*world.start()) << std::endl;
         }
         catch (const errt::Exception &e)
         {
@@ -137,7 +133,7 @@ namespace
         std::cout << "resolution:  " << world.resolution() << " m\n";
         std::cout << "voxels:      " << c.total() << " in bounds: " << c.free << " free, " << occupied << " occupied, "
                   << unknown << " unknown" << (unknown > 0 ? " (treated as solid)" : "") << "\n";
-        std::cout << "start:       " << (world.start() ? point(*world.start()) : std::string("not recorded"))
+        std::cout << "start:       " << (world.start() ? pointText(*world.start()) : std::string("not recorded"))
                   << std::endl;
         if (mesh)
             std::cout << "mesh:        " << mesh->source << ": " << mesh->triangles << " triangles ("

@@ -1,5 +1,6 @@
 #include <errt/mission/DiscoverableSpace.h>
 
+#include "common/MessageText.h"
 #include "../sensor/WindowAny.h"
 
 #include <errt/Exception.h>
@@ -13,15 +14,12 @@
 #include <sstream>
 #include <string>
 
+using errt::detail::numberText;
+
+using errt::detail::pointText;
+
 namespace
 {
-    std::string formatPoint(const Eigen::Vector3d &p)
-    {
-        std::ostringstream s;
-        s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-        return s.str();
-    }
-
     /**
      * Offsets d = q(target) - q(position) in lattice units of @p h that may be in view (checked with a margin of
      * 1e-9 m, so rounding never drops one), split by where a ray from such a position enters the target voxel:
@@ -95,20 +93,20 @@ errt::DiscoverableSpace::DiscoverableSpace(const World &world, const SensorModel
     : index_(world), start_(start), robotRadius_(robotRadius)
 {
     if (!std::isfinite(robotRadius) || !(robotRadius > 0.0))
-        throw Exception("DiscoverableSpace: robotRadius " + std::to_string(robotRadius) + " must be finite and > 0");
+        throw Exception("DiscoverableSpace: robotRadius " + numberText(robotRadius) + " must be finite and > 0");
     if (!start.allFinite())
         throw Exception("DiscoverableSpace: the start must be a finite point");
     if (!world.bounds().contains(start))
-        throw Exception("DiscoverableSpace: the start " + formatPoint(start) + " lies outside the world bounds " +
-                        formatPoint(world.bounds().min) + " - " + formatPoint(world.bounds().max));
+        throw Exception("DiscoverableSpace: the start " + pointText(start) + " lies outside the world bounds " +
+                        pointText(world.bounds().min) + " - " + pointText(world.bounds().max));
 
     PlanningMap::Options options;
     options.robotRadius = robotRadius;
     options.unknownIsObstacle = true;  // outside the world is solid
     const PlanningMap truth(world.tree(), world.bounds(), options);
     if (!truth.isSphereFree(start))
-        throw Exception("DiscoverableSpace: the robot sphere of radius " + std::to_string(robotRadius) +
-                        " at the start " + formatPoint(start) + " is not free in the ground truth");
+        throw Exception("DiscoverableSpace: the robot sphere of radius " + numberText(robotRadius) + " at the start " +
+                        pointText(start) + " is not free in the ground truth");
 
     const Eigen::Vector3i &dims = index_.dims();
     const std::size_t n = index_.size();

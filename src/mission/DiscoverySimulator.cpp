@@ -1,5 +1,7 @@
 #include <errt/mission/DiscoverySimulator.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 #include <errt/map/PlanningMap.h>
 #include <errt/mission/DiscoverableSpace.h>
@@ -11,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+using errt::detail::numberText;
 
 errt::DiscoverySimulator::DiscoverySimulator(const World &world, std::shared_ptr<const SensorModel> sensor,
                                              std::shared_ptr<const DiscoverableSpace> discoverable)
@@ -57,8 +61,7 @@ std::size_t errt::DiscoverySimulator::revealAround(const Eigen::Vector3d &centre
     if (!centre.allFinite())
         throw Exception("DiscoverySimulator::revealAround: the centre must be a finite point");
     if (!std::isfinite(radius) || !(radius >= 0.0))
-        throw Exception("DiscoverySimulator::revealAround: radius " + std::to_string(radius) +
-                        " must be finite and >= 0");
+        throw Exception("DiscoverySimulator::revealAround: radius " + numberText(radius) + " must be finite and >= 0");
     const Eigen::Vector3i last = index_.dims() - Eigen::Vector3i::Ones();
     const Eigen::Vector3i lo = index_.voxelOf(centre - Eigen::Vector3d::Constant(radius)).cwiseMax(0);
     const Eigen::Vector3i hi = index_.voxelOf(centre + Eigen::Vector3d::Constant(radius)).cwiseMin(last);

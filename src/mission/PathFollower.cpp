@@ -1,11 +1,15 @@
 #include <errt/mission/PathFollower.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 #include <errt/nmpc/UavModel.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+using errt::detail::numberText;
 
 namespace
 {
@@ -18,7 +22,7 @@ namespace
 
     std::string bad(const std::string &name, double value, const std::string &bound)
     {
-        return "PathFollower: " + name + " = " + std::to_string(value) + " must be " + bound;
+        return "PathFollower: " + name + " = " + numberText(value) + " must be " + bound;
     }
 }  // namespace
 
@@ -47,8 +51,7 @@ std::string errt::PathFollower::Options::validate() const
     {
         if (!std::isfinite(inputLower[i]) || !std::isfinite(inputUpper[i]) || !(inputLower[i] < inputUpper[i]))
             return "PathFollower: inputLower/inputUpper of " + std::string(names[i]) + " = [" +
-                   std::to_string(inputLower[i]) + ", " + std::to_string(inputUpper[i]) +
-                   "] must be finite with lower < upper";
+                   numberText(inputLower[i]) + ", " + numberText(inputUpper[i]) + "] must be finite with lower < upper";
     }
     if (!(inputLower[0] >= 0.0))
         return bad("inputLower[T]", inputLower[0], ">= 0");
@@ -157,7 +160,7 @@ Eigen::Vector3d errt::PathFollower::control(const Eigen::VectorXd &measuredState
     if (!measuredState.allFinite())
         throw Exception("PathFollower::control: the state is not finite");
     if (!std::isfinite(dt) || !(dt >= 0.0))
-        throw Exception("PathFollower::control: dt = " + std::to_string(dt) + " must be finite and >= 0");
+        throw Exception("PathFollower::control: dt = " + numberText(dt) + " must be finite and >= 0");
     const Eigen::Vector3d p = measuredState.segment<3>(0);
     const Eigen::Vector3d v = measuredState.segment<3>(3);
     const double phi = measuredState[6], theta = measuredState[7];

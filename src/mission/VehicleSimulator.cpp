@@ -1,5 +1,7 @@
 #include <errt/mission/VehicleSimulator.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 #include <errt/map/PlanningMap.h>
 #include <errt/nmpc/UavModel.h>
@@ -8,11 +10,13 @@
 #include <cmath>
 #include <string>
 
+using errt::detail::numberText;
+
 namespace
 {
     std::string bad(const std::string &name, double value, const std::string &bound)
     {
-        return "VehicleSimulator: " + name + " = " + std::to_string(value) + " must be " + bound;
+        return "VehicleSimulator: " + name + " = " + numberText(value) + " must be " + bound;
     }
 }  // namespace
 
@@ -71,7 +75,7 @@ void errt::VehicleSimulator::step(const Eigen::Vector3d &input, double duration)
     if (!input.allFinite())
         throw Exception("VehicleSimulator::step: the input is not finite");
     if (!std::isfinite(duration) || !(duration >= 0.0))
-        throw Exception("VehicleSimulator::step: duration = " + std::to_string(duration) + " must be finite and >= 0");
+        throw Exception("VehicleSimulator::step: duration = " + numberText(duration) + " must be finite and >= 0");
     const Eigen::VectorXd u = input;
     Eigen::VectorXd k1(8), k2(8), k3(8), k4(8), x(8);
     const double h0 = options_.integrationStep;

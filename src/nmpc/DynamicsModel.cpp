@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-using errt::detail::num;
+using errt::detail::numberText;
 
 errt::DynamicsModel::SparsityPattern errt::DynamicsModel::getStepJacobianPattern() const
 {
@@ -64,6 +64,6 @@ bool errt::DynamicsModel::isSampleTimeValid(double ts, std::string *error) const
     if (std::isfinite(ts) && ts > 0.0)
         return true;
     if (error != nullptr)
-        *error = "sampling time Ts must be > 0, got " + num(ts);
+        *error = "sampling time Ts must be > 0, got " + numberText(ts);
     return false;
 }

@@ -8,7 +8,7 @@
 #include <sstream>
 
 using errt::detail::fail;
-using errt::detail::num;
+using errt::detail::numberText;
 
 namespace
 {
@@ -16,7 +16,7 @@ namespace
     {
         for (Eigen::Index i = 0; i < v.size(); ++i)
             if (!std::isfinite(v[i]))
-                return fail(error, name + "[" + std::to_string(i) + "] must be finite, got " + num(v[i]));
+                return fail(error, name + "[" + std::to_string(i) + "] must be finite, got " + numberText(v[i]));
         return true;
     }
 
@@ -51,7 +51,7 @@ bool errt::NmpcOptions::isValid(std::string *error) const
     if (horizon < 1)
         return fail(error, "horizon n_p must be >= 1, got " + std::to_string(horizon));
     if (!std::isfinite(sampleTime) || sampleTime <= 0.0)
-        return fail(error, "sampling time Ts must be > 0, got " + num(sampleTime));
+        return fail(error, "sampling time Ts must be > 0, got " + numberText(sampleTime));
     if (threads < 1)
         return fail(error, "threads must be >= 1, got " + std::to_string(threads));
 
@@ -77,38 +77,38 @@ bool errt::NmpcOptions::isValid(std::string *error) const
     for (Eigen::Index i = 0; i < stateWeights.size(); ++i)
         if (stateWeights[i] < 0.0)
             return fail(error, "Q_x must be positive semidefinite: Q_x[" + std::to_string(i) + "] must be >= 0, got " +
-                                   num(stateWeights[i]));
+                                   numberText(stateWeights[i]));
     for (Eigen::Index i = 0; i < nu; ++i)
     {
         const std::string idx = "[" + std::to_string(i) + "]";
         if (inputWeights[i] < 0.0)
-            return fail(error,
-                        "Q_u must be positive semidefinite: Q_u" + idx + " must be >= 0, got " + num(inputWeights[i]));
+            return fail(error, "Q_u must be positive semidefinite: Q_u" + idx + " must be >= 0, got " +
+                                   numberText(inputWeights[i]));
         if (inputRateWeights[i] < 0.0)
             return fail(error, "Q_du must be positive semidefinite: Q_du" + idx + " must be >= 0, got " +
-                                   num(inputRateWeights[i]));
+                                   numberText(inputRateWeights[i]));
         if (inputWeights[i] + inputRateWeights[i] <= 0.0)
             return fail(error,
                         "Q_u + Q_du must be positive definite: Q_u" + idx + " + Q_du" + idx + " must be > 0, got 0");
         if (!(inputLowerBounds[i] < inputUpperBounds[i]))
-            return fail(error, "u_min" + idx + " must be < u_max" + idx + ", got " + num(inputLowerBounds[i]) +
-                                   " >= " + num(inputUpperBounds[i]));
+            return fail(error, "u_min" + idx + " must be < u_max" + idx + ", got " + numberText(inputLowerBounds[i]) +
+                                   " >= " + numberText(inputUpperBounds[i]));
         if (inputReference[i] < inputLowerBounds[i] || inputReference[i] > inputUpperBounds[i])
-            return fail(error, "u_ref" + idx + " must be within [u_min, u_max] = [" + num(inputLowerBounds[i]) + ", " +
-                                   num(inputUpperBounds[i]) + "], got " + num(inputReference[i]));
+            return fail(error, "u_ref" + idx + " must be within [u_min, u_max] = [" + numberText(inputLowerBounds[i]) +
+                                   ", " + numberText(inputUpperBounds[i]) + "], got " + numberText(inputReference[i]));
     }
 
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
-        return fail(error, "solver tolerance must be > 0, got " + num(tolerance));
+        return fail(error, "solver tolerance must be > 0, got " + numberText(tolerance));
     if (!std::isfinite(acceptableTolerance) || acceptableTolerance < tolerance)
-        return fail(error, "solver acceptable_tolerance must be >= tolerance = " + num(tolerance) + ", got " +
-                               num(acceptableTolerance));
+        return fail(error, "solver acceptable_tolerance must be >= tolerance = " + numberText(tolerance) + ", got " +
+                               numberText(acceptableTolerance));
     if (!std::isfinite(constraintTolerance) || constraintTolerance <= 0.0)
-        return fail(error, "solver constraint_tolerance must be > 0, got " + num(constraintTolerance));
+        return fail(error, "solver constraint_tolerance must be > 0, got " + numberText(constraintTolerance));
     if (!std::isfinite(initialBarrier) || initialBarrier <= 0.0)
-        return fail(error, "solver initial_barrier must be > 0, got " + num(initialBarrier));
+        return fail(error, "solver initial_barrier must be > 0, got " + numberText(initialBarrier));
     if (!std::isfinite(warmStartBarrier) || warmStartBarrier <= 0.0)
-        return fail(error, "solver warm_start_barrier must be > 0, got " + num(warmStartBarrier));
+        return fail(error, "solver warm_start_barrier must be > 0, got " + numberText(warmStartBarrier));
     if (maxIterations < 1)
         return fail(error, "solver max_iterations must be >= 1, got " + std::to_string(maxIterations));
     if (printLevel < 0 || printLevel > 12)

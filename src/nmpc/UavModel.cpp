@@ -9,23 +9,23 @@
 #include <sstream>
 
 using errt::detail::fail;
-using errt::detail::num;
+using errt::detail::numberText;
 
 bool errt::UavModel::Parameters::isValid(std::string *error) const
 {
     if (!std::isfinite(gravity) || gravity <= 0.0)
-        return fail(error, "UAV gravity g must be > 0, got " + num(gravity));
+        return fail(error, "UAV gravity g must be > 0, got " + numberText(gravity));
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(drag[i]) || drag[i] < 0.0)
-            return fail(error, "UAV drag A[" + std::to_string(i) + "] must be >= 0, got " + num(drag[i]));
+            return fail(error, "UAV drag A[" + std::to_string(i) + "] must be >= 0, got " + numberText(drag[i]));
     if (!std::isfinite(tauPhi) || tauPhi <= 0.0)
-        return fail(error, "UAV tau_phi must be > 0, got " + num(tauPhi));
+        return fail(error, "UAV tau_phi must be > 0, got " + numberText(tauPhi));
     if (!std::isfinite(tauTheta) || tauTheta <= 0.0)
-        return fail(error, "UAV tau_theta must be > 0, got " + num(tauTheta));
+        return fail(error, "UAV tau_theta must be > 0, got " + numberText(tauTheta));
     if (!std::isfinite(gainPhi) || gainPhi <= 0.0)
-        return fail(error, "UAV K_phi must be > 0, got " + num(gainPhi));
+        return fail(error, "UAV K_phi must be > 0, got " + numberText(gainPhi));
     if (!std::isfinite(gainTheta) || gainTheta <= 0.0)
-        return fail(error, "UAV K_theta must be > 0, got " + num(gainTheta));
+        return fail(error, "UAV K_theta must be > 0, got " + numberText(gainTheta));
     return true;
 }
 
@@ -158,15 +158,15 @@ Eigen::VectorXd errt::UavModel::restState(const Eigen::Vector3d &position) const
 bool errt::UavModel::isSampleTimeValid(double ts, std::string *error) const
 {
     if (!std::isfinite(ts) || ts <= 0.0)
-        return fail(error, "sampling time Ts must be > 0, got " + num(ts));
+        return fail(error, "sampling time Ts must be > 0, got " + numberText(ts));
     const double tau = std::min(parameters_.tauPhi, parameters_.tauTheta);
     if (ts >= 2.0 * tau)
-        return fail(error, "sampling time Ts must be < 2 * min(tau_phi, tau_theta) = " + num(2.0 * tau) +
-                               " for the explicit Euler step to be stable, got " + num(ts));
+        return fail(error, "sampling time Ts must be < 2 * min(tau_phi, tau_theta) = " + numberText(2.0 * tau) +
+                               " for the explicit Euler step to be stable, got " + numberText(ts));
     const double drag = parameters_.drag.maxCoeff();
     if (ts * drag >= 2.0)
-        return fail(error, "sampling time Ts must be < 2 / max(A) = " + num(2.0 / drag) +
-                               " for the explicit Euler step to be stable, got " + num(ts));
+        return fail(error, "sampling time Ts must be < 2 / max(A) = " + numberText(2.0 / drag) +
+                               " for the explicit Euler step to be stable, got " + numberText(ts));
     return true;
 }
 

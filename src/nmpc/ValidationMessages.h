@@ -2,19 +2,12 @@
 
 // Helpers for the isValid(std::string *error) checks of the NMPC options and models (internal).
 
-#include <sstream>
+#include "common/MessageText.h"
+
 #include <string>
 
 namespace errt::detail
 {
-    /** @brief A number as a stream prints it (shortest readable form). */
-    inline std::string num(double v)
-    {
-        std::ostringstream out;
-        out << v;
-        return out.str();
-    }
-
     /** @brief Store @p message in @p error (when given) and return false. */
     inline bool fail(std::string *error, const std::string &message)
     {

@@ -1,5 +1,7 @@
 #include <errt/world/CaveGenerator.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 
 #include <ompl/util/Console.h>
@@ -13,6 +15,8 @@
 #include <set>
 #include <sstream>
 #include <utility>
+
+using errt::detail::numberText;
 
 namespace
 {
@@ -108,13 +112,6 @@ namespace
         // Whole voxels for a length in metres (at least one; never shorter than the length).
         int vox(double metres) const { return std::max(1, static_cast<int>(std::ceil(metres / o_.resolution - 1e-9))); }
 
-        static std::string number(double x)
-        {
-            std::ostringstream ss;
-            ss << x;
-            return ss.str();
-        }
-
         std::string sizeText() const
         {
             std::ostringstream ss;
@@ -165,7 +162,7 @@ namespace
                 if (!box)
                 {
                     failure = "CaveGenerator: could place only " + std::to_string(v) + " of the " +
-                              std::to_string(o_.voids) + " voids of " + number(o_.voidSize) + " m in the " +
+                              std::to_string(o_.voids) + " voids of " + numberText(o_.voidSize) + " m in the " +
                               sizeText() + " box; reduce voids or voidSize";
                     return false;
                 }
@@ -462,8 +459,8 @@ namespace
             layout.start = grid_.centerOf(layout.startVoxel);
             const double c = clearance(layout.start);
             if (c < o_.robotRadius)
-                throw errt::Exception("CaveGenerator: the start has a clearance of " + number(c) +
-                                      " m, less than robotRadius = " + number(o_.robotRadius) +
+                throw errt::Exception("CaveGenerator: the start has a clearance of " + numberText(c) +
+                                      " m, less than robotRadius = " + numberText(o_.robotRadius) +
                                       " m; raise roomSizeMin or roomHeightMin, or lower startHeight");
         }
 

@@ -1,19 +1,13 @@
 #include <errt/world/CaveOptions.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 
 #include <cmath>
 #include <sstream>
 
-namespace
-{
-    std::string num(double x)
-    {
-        std::ostringstream ss;
-        ss << x;
-        return ss.str();
-    }
-}  // namespace
+using errt::detail::numberText;
 
 errt::CaveOptions errt::CaveOptions::paperCave(std::uint64_t seed)
 {
@@ -56,11 +50,11 @@ bool errt::CaveOptions::isValid(std::string *error) const
     };
     auto positive = [&](const char *name, double v) {
         if (!(v > 0.0) || !std::isfinite(v))
-            fail(std::string(name) + " = " + num(v) + " must be positive and finite");
+            fail(std::string(name) + " = " + numberText(v) + " must be positive and finite");
     };
     auto ordered = [&](const char *lo, double a, const char *hi, double b) {
         if (!(b >= a))
-            fail(std::string(hi) + " = " + num(b) + " must be >= " + lo + " = " + num(a));
+            fail(std::string(hi) + " = " + numberText(b) + " must be >= " + lo + " = " + numberText(a));
     };
     auto count = [&](const char *name, int v, int lo, int hi) {
         if (v < lo || v > hi)
@@ -77,13 +71,14 @@ bool errt::CaveOptions::isValid(std::string *error) const
             break;
         const double n = size[a] / resolution;
         if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n))
-            fail(std::string(axis) + " = " + num(size[a]) + " m must be a multiple of resolution = " + num(resolution));
+            fail(std::string(axis) + " = " + numberText(size[a]) +
+                 " m must be a multiple of resolution = " + numberText(resolution));
         else if (std::round(n) < (a < 2 ? 5.0 : 1.0))
-            fail(std::string(axis) + " = " + num(size[a]) + " m must be at least " + (a < 2 ? "5" : "1") +
-                 " voxels of " + num(resolution) + " m");
+            fail(std::string(axis) + " = " + numberText(size[a]) + " m must be at least " + (a < 2 ? "5" : "1") +
+                 " voxels of " + numberText(resolution) + " m");
         else if (std::round(n) > 32768.0)
-            fail(std::string(axis) + " = " + num(size[a]) + " m exceeds OctoMap's 32768 voxels of " + num(resolution) +
-                 " m");
+            fail(std::string(axis) + " = " + numberText(size[a]) + " m exceeds OctoMap's 32768 voxels of " +
+                 numberText(resolution) + " m");
     }
     count("rooms", rooms, 1, 100000);
     count("voids", voids, 0, 100000);
@@ -97,19 +92,19 @@ bool errt::CaveOptions::isValid(std::string *error) const
     positive("roomHeightMax", roomHeightMax);
     ordered("roomHeightMin", roomHeightMin, "roomHeightMax", roomHeightMax);
     if (e.empty() && roomHeightMin > size.z() + 1e-9)
-        fail("roomHeightMin = " + num(roomHeightMin) + " m exceeds size.z = " + num(size.z()) + " m");
+        fail("roomHeightMin = " + numberText(roomHeightMin) + " m exceeds size.z = " + numberText(size.z()) + " m");
     if (voids > 0)
     {
         positive("voidSize", voidSize);
         positive("voidHeight", voidHeight);
         if (e.empty() && !(voidSize > roomSizeMax))
-            fail("voidSize = " + num(voidSize) + " m must exceed roomSizeMax = " + num(roomSizeMax) +
+            fail("voidSize = " + numberText(voidSize) + " m must exceed roomSizeMax = " + numberText(roomSizeMax) +
                  " m (a void is larger than any room)");
     }
     positive("nookSize", nookSize);
     positive("wallThickness", wallThickness);
     if (!(robotRadius >= 0.0) || !std::isfinite(robotRadius))
-        fail("robotRadius = " + num(robotRadius) + " must be finite and >= 0");
+        fail("robotRadius = " + numberText(robotRadius) + " must be finite and >= 0");
     positive("passageWidthMin", passageWidthMin);
     positive("passageWidthMax", passageWidthMax);
     ordered("passageWidthMin", passageWidthMin, "passageWidthMax", passageWidthMax);
@@ -117,19 +112,19 @@ bool errt::CaveOptions::isValid(std::string *error) const
     positive("passageHeightMax", passageHeightMax);
     ordered("passageHeightMin", passageHeightMin, "passageHeightMax", passageHeightMax);
     if (e.empty() && passageWidthMin < 2.0 * robotRadius)
-        fail("passageWidthMin = " + num(passageWidthMin) + " m is below 2 * robotRadius = " + num(2.0 * robotRadius) +
-             " m (the robot must fit through every passage)");
+        fail("passageWidthMin = " + numberText(passageWidthMin) + " m is below 2 * robotRadius = " +
+             numberText(2.0 * robotRadius) + " m (the robot must fit through every passage)");
     if (e.empty() && passageHeightMin < 2.0 * robotRadius)
-        fail("passageHeightMin = " + num(passageHeightMin) + " m is below 2 * robotRadius = " + num(2.0 * robotRadius) +
-             " m (the robot must fit through every passage)");
+        fail("passageHeightMin = " + numberText(passageHeightMin) + " m is below 2 * robotRadius = " +
+             numberText(2.0 * robotRadius) + " m (the robot must fit through every passage)");
     if (e.empty() && passageWidthMax > roomSizeMin)
-        fail("passageWidthMax = " + num(passageWidthMax) + " m must not exceed roomSizeMin = " + num(roomSizeMin) +
-             " m");
+        fail("passageWidthMax = " + numberText(passageWidthMax) +
+             " m must not exceed roomSizeMin = " + numberText(roomSizeMin) + " m");
     if (e.empty() && passageHeightMax > roomHeightMin)
-        fail("passageHeightMax = " + num(passageHeightMax) +
-             " m must not exceed roomHeightMin = " + num(roomHeightMin) + " m");
+        fail("passageHeightMax = " + numberText(passageHeightMax) +
+             " m must not exceed roomHeightMin = " + numberText(roomHeightMin) + " m");
     if (e.empty() && (!(startHeight >= 0.0) || !(startHeight < size.z())))
-        fail("startHeight = " + num(startHeight) + " m must lie in [0, size.z = " + num(size.z()) + ")");
+        fail("startHeight = " + numberText(startHeight) + " m must lie in [0, size.z = " + numberText(size.z()) + ")");
 
     if (error)
         *error = e;

@@ -1,5 +1,7 @@
 #include <errt/world/MeshImporter.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 #include <errt/world/VoxelGrid.h>
 
@@ -22,6 +24,9 @@
 #include <sstream>
 #include <utility>
 
+using errt::detail::numberText;
+using errt::detail::pointText;
+
 namespace
 {
     using Vec3 = Eigen::Vector3d;
@@ -35,20 +40,6 @@ namespace
     // Coordinates within this many voxels of a voxel boundary are moved onto it, so that a surface meant to lie
     // on a boundary (e.g. at 0.3 m with 0.1 m voxels) is not split by rounding. Relative to the coordinate.
     constexpr double kSnap = 1e-9;
-
-    std::string formatPoint(const Vec3 &p)
-    {
-        std::ostringstream ss;
-        ss << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-        return ss.str();
-    }
-
-    std::string formatNumber(double v)
-    {
-        std::ostringstream ss;
-        ss << v;
-        return ss.str();
-    }
 
     // True when the closed interval [lo, hi] and the open interval (-r, r) are disjoint.
     bool separated(double lo, double hi, double r)
@@ -263,9 +254,9 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
 {
     const std::string where = "MeshImporter: '" + name + "'";
     if (!(options.resolution > 0.0) || !std::isfinite(options.resolution))
-        throw Exception(where + ": resolution " + formatNumber(options.resolution) + " must be positive and finite");
+        throw Exception(where + ": resolution " + numberText(options.resolution) + " must be positive and finite");
     if (!(options.scale > 0.0) || !std::isfinite(options.scale))
-        throw Exception(where + ": scale " + formatNumber(options.scale) + " must be positive and finite");
+        throw Exception(where + ": scale " + numberText(options.scale) + " must be positive and finite");
     if (options.padding < 0 || options.padding > 16)
         throw Exception(where + ": padding " + std::to_string(options.padding) + " must lie in [0, 16] voxels");
     if (options.start && !options.start->allFinite())
@@ -330,7 +321,7 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
             last = first + 1;
         const double n = last - first;
         if (!(n < 65536.0) || std::abs(first) > 1e9)
-            throw Exception(where + ": the mesh spans " + formatNumber(n) + " voxels of " + formatNumber(res) +
+            throw Exception(where + ": the mesh spans " + numberText(n) + " voxels of " + numberText(res) +
                             " m along axis " + std::to_string(a) + " (OctoMap holds at most 65536)");
         dims[a] = static_cast<int>(n);
         origin[a] = first;
@@ -338,7 +329,7 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
     }
     if (total > static_cast<long double>(options.maxVoxels) || total >= 4294967296.0L)
         throw Exception(where + ": a grid of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
-                        std::to_string(dims.z()) + " voxels at " + formatNumber(res) + " m exceeds maxVoxels " +
+                        std::to_string(dims.z()) + " voxels at " + numberText(res) + " m exceeds maxVoxels " +
                         std::to_string(options.maxVoxels) + "; use a coarser resolution or raise the limit");
     report.dims = dims;
     report.gridBounds.min = origin * res;
@@ -477,12 +468,12 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
                                 static_cast<int>(std::floor(std::clamp(s.y(), -1.0, 1e9))),
                                 static_cast<int>(std::floor(std::clamp(s.z(), -1.0, 1e9))));
         if ((v.array() < 0).any() || (v.array() >= dims.array()).any())
-            throw Exception(where + ": the start " + formatPoint(*start) + " lies outside the voxelised box " +
-                            formatPoint(gridMin) + " - " + formatPoint(gridMax) + " (the mesh's box padded by " +
+            throw Exception(where + ": the start " + pointText(*start) + " lies outside the voxelised box " +
+                            pointText(gridMin) + " - " + pointText(gridMax) + " (the mesh's box padded by " +
                             std::to_string(options.padding) + " voxels)");
         seed = index(v.x(), v.y(), v.z());
         if (flags[seed] & kSurface)
-            throw Exception(where + ": the start " + formatPoint(*start) +
+            throw Exception(where + ": the start " + pointText(*start) +
                             " lies in a voxel the mesh surface passes through (inside an obstacle); choose a point "
                             "at least one voxel from the surface");
     }
@@ -503,7 +494,7 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
                 }
             }
         if (!found)
-            throw Exception(where + " encloses no free space at " + formatNumber(res) +
+            throw Exception(where + " encloses no free space at " + numberText(res) +
                             " m (every region reaches the box's border: the mesh is open or has holes); give a start");
     }
     std::vector<std::uint32_t> members;

@@ -1,5 +1,6 @@
 #include <errt/world/VoxelGrid.h>
 
+#include "common/MessageText.h"
 #include "OcTreeKeys.h"
 
 #include <errt/Exception.h>
@@ -12,6 +13,8 @@
 #include <istream>
 #include <limits>
 #include <string>
+
+using errt::detail::numberText;
 
 namespace
 {
@@ -73,7 +76,7 @@ errt::VoxelGrid::VoxelGrid(const Eigen::Vector3d &origin, double resolution, con
     : origin_(origin), resolution_(resolution), dims_(dims)
 {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-        throw Exception("VoxelGrid: resolution " + std::to_string(resolution) + " must be positive and finite");
+        throw Exception("VoxelGrid: resolution " + numberText(resolution) + " must be positive and finite");
     if (!origin.allFinite())
         throw Exception("VoxelGrid: origin must be finite");
     if ((dims.array() < 0).any())
@@ -160,8 +163,8 @@ std::shared_ptr<octomap::OcTree> errt::VoxelGrid::toOcTree() const
         const double k = origin_[a] / resolution_;
         const double r = std::round(k);
         if (std::abs(k - r) > 1e-6 * std::max(1.0, std::abs(r)))
-            throw Exception("VoxelGrid::toOcTree: origin " + std::to_string(origin_[a]) + " on axis " +
-                            std::to_string(a) + " is not a multiple of the resolution " + std::to_string(resolution_));
+            throw Exception("VoxelGrid::toOcTree: origin " + numberText(origin_[a]) + " on axis " + std::to_string(a) +
+                            " is not a multiple of the resolution " + numberText(resolution_));
         if (r + kKeyOffset < 0.0 || r + kKeyOffset + dims_[a] > double(kKeyCount))
             throw Exception("VoxelGrid::toOcTree: the grid exceeds OctoMap's key range of " +
                             std::to_string(kKeyCount) + " voxels centred on the origin (axis " + std::to_string(a) +

@@ -1,5 +1,6 @@
 #include <errt/world/World.h>
 
+#include "common/MessageText.h"
 #include "OcTreeFile.h"
 #include "OcTreeKeys.h"
 
@@ -13,15 +14,12 @@
 #include <sstream>
 #include <utility>
 
+using errt::detail::numberText;
+
+using errt::detail::pointText;
+
 namespace
 {
-    std::string formatPoint(const Eigen::Vector3d &p)
-    {
-        std::ostringstream ss;
-        ss << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-        return ss.str();
-    }
-
     // Make every absent voxel of the key range @p r below @p node (at @p depth, smallest key @p base) an occupied
     // leaf, using the coarsest nodes that fit. Returns the number of voxels filled.
     std::uint64_t fillUnknown(octomap::OcTree &tree, octomap::OcTreeNode *node, int depth,
@@ -66,27 +64,27 @@ errt::World::World(std::shared_ptr<octomap::OcTree> tree, const Bounds &bounds, 
     if (!tree->getRoot() || !tree->nodeHasChildren(tree->getRoot()))
         throw Exception("World: the octree is empty (no voxels)");
     if (!bounds.isValid())
-        throw Exception("World: bounds " + formatPoint(bounds.min) + " - " + formatPoint(bounds.max) +
+        throw Exception("World: bounds " + pointText(bounds.min) + " - " + pointText(bounds.max) +
                         " are invalid (need finite min < max on every axis)");
     resolution_ = tree->getResolution();
     bool clamped = false;
     const detail::KeyRange range = detail::keyRangeOf(bounds, resolution_, &clamped);
     if (clamped)
-        throw Exception("World: bounds " + formatPoint(bounds.min) + " - " + formatPoint(bounds.max) +
-                        " exceed OctoMap's key range (32768 voxels of " + std::to_string(resolution_) +
+        throw Exception("World: bounds " + pointText(bounds.min) + " - " + pointText(bounds.max) +
+                        " exceed OctoMap's key range (32768 voxels of " + numberText(resolution_) +
                         " m either side of the origin)");
     if (range.empty())
-        throw Exception("World: bounds " + formatPoint(bounds.min) + " - " + formatPoint(bounds.max) +
+        throw Exception("World: bounds " + pointText(bounds.min) + " - " + pointText(bounds.max) +
                         " hold no voxel centre");
     dims_ =
         Eigen::Vector3i(range.hi[0] - range.lo[0] + 1, range.hi[1] - range.lo[1] + 1, range.hi[2] - range.lo[2] + 1);
     const std::uint64_t voxels = static_cast<std::uint64_t>(dims_.x()) * static_cast<std::uint64_t>(dims_.y()) *
                                  static_cast<std::uint64_t>(dims_.z());
     if (voxels > kMaxVoxels)
-        throw Exception("World: bounds " + formatPoint(bounds.min) + " - " + formatPoint(bounds.max) + " span " +
+        throw Exception("World: bounds " + pointText(bounds.min) + " - " + pointText(bounds.max) + " span " +
                         std::to_string(dims_.x()) + " x " + std::to_string(dims_.y()) + " x " +
                         std::to_string(dims_.z()) + " = " + std::to_string(voxels) + " voxels of " +
-                        std::to_string(resolution_) + " m, more than the " + std::to_string(kMaxVoxels) +
+                        numberText(resolution_) + " m, more than the " + std::to_string(kMaxVoxels) +
                         " a world may hold");
 
     // Ground truth: unknown voxels inside the bounds are solid.
@@ -105,10 +103,10 @@ errt::World::World(std::shared_ptr<octomap::OcTree> tree, const Bounds &bounds, 
         if (!start_->allFinite())
             throw Exception("World: the start must be a finite point");
         if (!bounds_.contains(*start_))
-            throw Exception("World: the start " + formatPoint(*start_) + " lies outside the bounds " +
-                            formatPoint(bounds_.min) + " - " + formatPoint(bounds_.max));
+            throw Exception("World: the start " + pointText(*start_) + " lies outside the bounds " +
+                            pointText(bounds_.min) + " - " + pointText(bounds_.max));
         if (state(*start_) != VoxelState::Free)
-            throw Exception("World: the start " + formatPoint(*start_) + " is not in a free voxel");
+            throw Exception("World: the start " + pointText(*start_) + " is not in a free voxel");
     }
 }
 
@@ -188,7 +186,7 @@ errt::VoxelGrid errt::World::toGrid() const
 std::shared_ptr<octomap::OcTree> errt::World::partiallyKnown(double fraction, std::optional<Eigen::Vector3d> from) const
 {
     if (!(fraction > 0.0 && fraction <= 1.0))
-        throw Exception("World::partiallyKnown: fraction " + std::to_string(fraction) + " must lie in (0, 1]");
+        throw Exception("World::partiallyKnown: fraction " + numberText(fraction) + " must lie in (0, 1]");
     if (!from)
         from = start_;
     if (!from)
@@ -196,7 +194,7 @@ std::shared_ptr<octomap::OcTree> errt::World::partiallyKnown(double fraction, st
     const VoxelGrid grid = toGrid();
     const Eigen::Vector3i seed = grid.indexOf(*from);
     if (!from->allFinite() || grid.state(seed) != VoxelState::Free)
-        throw Exception("World::partiallyKnown: the point " + formatPoint(*from) + " is not in a free voxel");
+        throw Exception("World::partiallyKnown: the point " + pointText(*from) + " is not in a free voxel");
 
     // Breadth-first flood fill through free space (6-connected, fixed neighbour order: deterministic).
     const Eigen::Vector3i &d = grid.dims();
@@ -247,7 +245,7 @@ std::shared_ptr<octomap::OcTree> errt::World::knownAround(const Eigen::Vector3d 
     if (!center.allFinite())
         throw Exception("World::knownAround: the centre must be a finite point");
     if (!(radius >= 0.0) || !std::isfinite(radius))
-        throw Exception("World::knownAround: radius " + std::to_string(radius) + " must be finite and >= 0");
+        throw Exception("World::knownAround: radius " + numberText(radius) + " must be finite and >= 0");
     const VoxelGrid grid = toGrid();
     VoxelGrid out(grid.origin(), grid.resolution(), grid.dims(), VoxelState::Unknown);
     const Eigen::Vector3i lo = grid.indexOf(center - Eigen::Vector3d::Constant(radius)).cwiseMax(0);
@@ -268,13 +266,13 @@ std::shared_ptr<octomap::OcTree> errt::World::knownAround(const Eigen::Vector3d 
 errt::World errt::World::pooled(double resolution) const
 {
     if (!(std::isfinite(resolution) && resolution > 0.0))
-        throw Exception("World::pooled: resolution " + std::to_string(resolution) + " must be finite and > 0");
+        throw Exception("World::pooled: resolution " + numberText(resolution) + " must be finite and > 0");
     const VoxelGrid fine = toGrid();
     const Eigen::Vector3d lo = (fine.origin() / resolution).array().floor().matrix() * resolution;
     const Eigen::Vector3d fineMax = fine.origin() + fine.dims().cast<double>() * fine.resolution();
     const Eigen::Vector3d hiCount = ((fineMax - lo) / resolution).array().ceil().matrix();
     if (hiCount.prod() > 2147483647.0)
-        throw Exception("World::pooled: resolution " + std::to_string(resolution) + " gives more than 2^31 voxels");
+        throw Exception("World::pooled: resolution " + numberText(resolution) + " gives more than 2^31 voxels");
     const Eigen::Vector3i dims = hiCount.cast<int>();
     VoxelGrid coarse(lo, resolution, dims, VoxelState::Free);
     const double r0 = fine.resolution();
@@ -305,8 +303,8 @@ errt::World errt::World::pooled(double resolution) const
     if (start)
         start = coarse.centerOf(coarse.indexOf(*start));
     if (start && coarse.state(coarse.indexOf(*start)) != VoxelState::Free)
-        throw Exception("World::pooled: at resolution " + std::to_string(resolution) + " the start " +
-                        formatPoint(*start) + " lies in an occupied voxel");
+        throw Exception("World::pooled: at resolution " + numberText(resolution) + " the start " + pointText(*start) +
+                        " lies in an occupied voxel");
     std::ostringstream description;
     description << description_ << (description_.empty() ? "" : ", ") << "pooled to " << resolution << " m";
     return fromGrid(coarse, start, description.str());

@@ -170,7 +170,7 @@ TEST(DiscoverySimulator, RejectsBadInput)
     expectThrowMentioning([&] { errt::DiscoverySimulator(world, nullptr, nullptr); }, "sensor");
     errt::DiscoverySimulator sim(world, lidar(7.0), nullptr);
     expectThrowMentioning([&] { sim.observe(Eigen::Vector3d(NAN, 1.5, 1.5)); }, "position");
-    expectThrowMentioning([&] { sim.revealAround(Eigen::Vector3d(1, 1, 1), -1.0); }, "radius");
+    expectThrowMentioning([&] { sim.revealAround(Eigen::Vector3d(1, 1, 1), -1.0); }, "radius -1 must");
     expectThrowMentioning([&] { sim.revealAround(Eigen::Vector3d(INFINITY, 1, 1), 1.0); }, "centre");
     // A discoverable set of another world.
     const errt::World other = corridor(12);
@@ -192,6 +192,8 @@ TEST(DiscoverableSpace, RejectsBadInputByName)
     expectThrowMentioning([&] { errt::DiscoverableSpace(world, sensor, ok, 0.0); }, "robotRadius");
     expectThrowMentioning([&] { errt::DiscoverableSpace(world, sensor, ok, NAN); }, "robotRadius");
     expectThrowMentioning([&] { errt::DiscoverableSpace(world, sensor, ok, 0.6); }, "not free");  // too fat
+    // Numbers appear as written (0.6), not as std::to_string prints them (0.600000).
+    expectThrowMentioning([&] { errt::DiscoverableSpace(world, sensor, ok, 0.6); }, "radius 0.6 at the start");
 }
 
 TEST(DiscoverableSpace, UnreachablePocketIsNotDiscoverable)
