@@ -4,6 +4,8 @@
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/TrajectoryImprover.h>
 
+#include "common/ParameterText.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
@@ -37,9 +39,8 @@ namespace
 
     std::string vectorString(const Eigen::Vector3d &v)
     {
-        std::ostringstream out;
-        out << std::setprecision(10) << v.x() << " " << v.y() << " " << v.z();
-        return out.str();
+        using errt::detail::parameterText;
+        return parameterText(v.x()) + " " + parameterText(v.y()) + " " + parameterText(v.z());
     }
 
     /** "a b c" or "a" (all three); throws std::invalid_argument (OMPL's "bad value" signal) otherwise. */
@@ -49,21 +50,7 @@ namespace
         std::vector<double> values;
         std::string token;
         while (in >> token)
-        {
-            std::size_t used = 0;
-            double v = 0.0;
-            try
-            {
-                v = std::stod(token, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != token.size())
-                throw std::invalid_argument("parameter '" + name + "': '" + token + "' is not a number");
-            values.push_back(v);
-        }
+            values.push_back(errt::detail::parseParameter<double>(name, token));
         if (values.size() == 1)
             return Eigen::Vector3d::Constant(values[0]);
         if (values.size() == 3)
@@ -77,21 +64,22 @@ void errt::ERRT::declareExplorationParam(const std::string &name, T ExplorationP
                                          const std::string &range, std::function<void(T)> afterSet)
 {
     // OMPL's setParam() reports std::invalid_argument as a failed set (returns false, logs the message).
-    params_.declareParam<T>(
-        name,
-        [this, member, afterSet](T value) {
-            try
-            {
-                updateExploration([&](ExplorationParameters &p) { p.*member = value; });
-            }
-            catch (const Exception &e)
-            {
-                throw std::invalid_argument(e.what());
-            }
-            if (afterSet)
-                afterSet(value);
-        },
-        [this, member] { return exploration_.*member; });
+    const auto set = [this, member, afterSet](T value) {
+        try
+        {
+            updateExploration([&](ExplorationParameters &p) { p.*member = value; });
+        }
+        catch (const Exception &e)
+        {
+            throw std::invalid_argument(e.what());
+        }
+        if (afterSet)
+            afterSet(value);
+    };
+    // Every value is read strictly here (errt::detail::parseParameter), not by OMPL's conversion.
+    params_.declareParam<std::string>(
+        name, [set, name](const std::string &text) { set(detail::parseParameter<T>(name, text)); },
+        [this, member] { return detail::parameterText(exploration_.*member); });
     params_[name].setRangeSuggestion(range);
 }
 

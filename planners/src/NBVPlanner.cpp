@@ -1,6 +1,8 @@
 #include <errt/Exception.h>
 #include <errt/planners/NBVPlanner.h>
 
+#include "common/ParameterText.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -52,10 +54,12 @@ template <typename T>
 void errt::NBVPlanner::declareChecked(const std::string &name, void (NBVPlanner::*setter)(T),
                                       T (NBVPlanner::*getter)() const, const std::string &range)
 {
-    // OMPL's setParam() reports std::invalid_argument as a failed set (returns false, logs the message).
-    params_.declareParam<T>(
+    // OMPL's setParam() reports std::invalid_argument as a failed set (returns false, logs the message). Every
+    // value is read strictly here (errt::detail::parseParameter), not by OMPL's conversion.
+    params_.declareParam<std::string>(
         name,
-        [this, setter](T value) {
+        [this, setter, name](const std::string &text) {
+            const T value = detail::parseParameter<T>(name, text);
             try
             {
                 (this->*setter)(value);
@@ -65,7 +69,7 @@ void errt::NBVPlanner::declareChecked(const std::string &name, void (NBVPlanner:
                 throw std::invalid_argument(e.what());
             }
         },
-        [this, getter] { return (this->*getter)(); });
+        [this, getter] { return detail::parameterText((this->*getter)()); });
     params_[name].setRangeSuggestion(range);
 }
 

@@ -67,6 +67,40 @@ TEST(ERRTParameters, EveryTableIAndPracticalParameterIsDeclaredWithARange)
     EXPECT_EQ(planner.getPlannerProgressProperties().at("information gain REAL")(), "nan");
 }
 
+TEST(ERRTParameters, WholeNumbersAndSwitchesAreReadStrictly)
+{
+    // OMPL's own conversion read each of these as 1 and returned true (setParam("iter", "1e9") gave iter = 1), and
+    // took any text as a switch that is on.
+    errt::ERRT planner(space3());
+    errt::test::OmplLogCapture capture;
+    for (const std::string name : {"iter", "iterations", "n_goal", "n_p", "seed"})
+        for (const std::string bad : {"1e9", "1.5", "1 2", "4294967297", "18446744073709551617", "-1", "+3", "", "x"})
+        {
+            const std::string before = planner.params()[name].getValue();
+            EXPECT_FALSE(planner.params().setParam(name, bad)) << name << " = '" << bad << "'";
+            EXPECT_EQ(planner.params()[name].getValue(), before) << name << " = '" << bad << "'";
+        }
+    EXPECT_NE(capture.text().find("parameter 'iter': '1e9' is not a whole number"), std::string::npos)
+        << capture.text();
+    EXPECT_EQ(planner.getExplorationParameters().iter, 1500u);
+    EXPECT_TRUE(planner.params().setParam("iter", " 2000 "));
+    EXPECT_EQ(planner.getExplorationParameters().iter, 2000u);
+    for (const std::string name : {"pruning", "local_box"})
+    {
+        for (const std::string bad : {"off", "on", "abc", "-1", "2", "yes", ""})
+            EXPECT_FALSE(planner.params().setParam(name, bad)) << name << " = '" << bad << "'";
+        EXPECT_TRUE(planner.params().setParam(name, "true"));
+        EXPECT_EQ(planner.params()[name].getValue(), "1");
+        EXPECT_TRUE(planner.params().setParam(name, "false"));
+        EXPECT_EQ(planner.params()[name].getValue(), "0");
+    }
+    // Real numbers are reported exactly (OMPL's std::to_string kept 6 decimals: 0.785398).
+    ASSERT_TRUE(planner.params().setParam("theta_s", "0.78539816339744828"));
+    EXPECT_EQ(planner.params()["theta_s"].getValue(), "0.7853981633974483");
+    EXPECT_TRUE(planner.params().setParam("theta_s", planner.params()["theta_s"].getValue()));
+    EXPECT_EQ(planner.getExplorationParameters().thetaS, 0.78539816339744828);
+}
+
 TEST(ERRTParameters, DeclaredRangesAreExactlyTheAcceptedIntervals)
 {
     const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
@@ -116,7 +150,8 @@ TEST(ERRTParameters, OutOfRangeIsRejectedWithAMessageNamingTheParameter)
     EXPECT_EQ(planner.getExplorationParameters().qU, Eigen::Vector3d(2, 2, 2));
     EXPECT_FALSE(planner.params().setParam("n_goal", "0"));
     EXPECT_FALSE(planner.params().setParam("seed", "0"));
-    EXPECT_THROW(planner.params().setParam("r_s", "abc"), std::runtime_error);  // OMPL's own parsing
+    EXPECT_FALSE(planner.params().setParam("r_s", "abc"));
+    EXPECT_NE(capture.text().find("parameter 'r_s': 'abc' is not a number"), std::string::npos) << capture.text();
     EXPECT_EQ(planner.getExplorationParameters().rS, 6.0);
     EXPECT_TRUE(planner.params().setParam("Q_u", "1 2 3"));
     EXPECT_EQ(planner.getExplorationParameters().qU, Eigen::Vector3d(1, 2, 3));

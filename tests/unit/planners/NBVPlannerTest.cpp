@@ -293,6 +293,11 @@ TEST(NBVPlanner, RejectsOutOfRangeParameters)
     EXPECT_FALSE(params.setParam("min_nodes", "0"));
     EXPECT_FALSE(params.setParam("max_nodes", "2000000"));
     EXPECT_FALSE(params.setParam("seed", "0"));
+    // Values are read strictly: OMPL's own conversion read "1e9" and "15.5" as 1, and let "abc" escape.
+    EXPECT_FALSE(params.setParam("min_nodes", "1e9"));
+    EXPECT_FALSE(params.setParam("max_nodes", "15.5"));
+    EXPECT_FALSE(params.setParam("lambda", "abc"));
+    EXPECT_FALSE(params.setParam("lambda", "nan"));
     EXPECT_DOUBLE_EQ(planner.getLambda(), 0.25);
     EXPECT_DOUBLE_EQ(planner.getRange(), 1.0);
     EXPECT_EQ(planner.getMinNodes(), 15u);

@@ -182,7 +182,7 @@ TEST(Robustness, StartOutsideTheBoundsIsAnInvalidStart)
     EXPECT_TRUE(r.path.empty());
 }
 
-TEST(Robustness, SetParamOutOfRangeIsFalseWithAWarningAndNonNumbersThrow)
+TEST(Robustness, SetParamOutOfRangeOrNotANumberIsFalseWithAWarning)
 {
     auto space = std::make_shared<ompl::base::RealVectorStateSpace>(3);
     ompl::base::RealVectorBounds b(3);
@@ -207,9 +207,14 @@ TEST(Robustness, SetParamOutOfRangeIsFalseWithAWarningAndNonNumbersThrow)
     EXPECT_TRUE(planner.params().setParam("range", "0"));
     EXPECT_EQ(planner.getRange(), 0.0);
     EXPECT_TRUE(planner.params().setParam("range", std::to_string(before.range)));
-    // "nan" and "inf" are not numbers to OMPL 1.5's parser of double parameters: it throws before ERRT sees a value.
-    for (const std::string bad : {"nan", "inf", "-inf", ""})
-        EXPECT_THROW(planner.params().setParam("r_s", bad), std::runtime_error) << "'" << bad << "'";
+    // ERRT reads every value itself: text that is no number, and nan or inf, fail like an out-of-range value
+    // (OMPL 1.5's own parser of double parameters threw on them).
+    for (const std::string bad : {"nan", "inf", "-inf", "", "abc", "6 m", "0x6"})
+    {
+        errt::test::OmplLogCapture capture;
+        EXPECT_FALSE(planner.params().setParam("r_s", bad)) << "'" << bad << "'";
+        EXPECT_TRUE(contains(capture.text(), "'r_s'")) << "'" << bad << "': " << capture.text();
+    }
     const errt::ExplorationParameters after = planner.getExplorationParameters();
     EXPECT_EQ(after.rS, before.rS);
     EXPECT_EQ(after.range, before.range);
