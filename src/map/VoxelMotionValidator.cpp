@@ -5,22 +5,14 @@
 
 #include <ompl/base/SpaceInformation.h>
 
-namespace
-{
-    std::shared_ptr<const errt::PlanningMap> mapOf(const ompl::base::SpaceInformationPtr &si)
-    {
-        const auto *checker = dynamic_cast<const errt::OctoMapValidityChecker *>(si->getStateValidityChecker().get());
-        if (checker == nullptr)
-            throw errt::Exception(
-                "VoxelMotionValidator: the state validity checker is not an OctoMapValidityChecker; "
-                "pass the planning map explicitly");
-        return checker->getMap();
-    }
-}  // namespace
-
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si)
-    : VoxelMotionValidator(si, mapOf(si))
+    : ompl::base::MotionValidator(si), position_(*si->getStateSpace()),
+      checker_(std::dynamic_pointer_cast<const OctoMapValidityChecker>(si->getStateValidityChecker()))
 {
+    if (!checker_)
+        throw Exception(
+            "VoxelMotionValidator: the state validity checker is not an OctoMapValidityChecker; "
+            "pass the planning map explicitly");
 }
 
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si,
@@ -31,9 +23,15 @@ errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformat
         throw Exception("VoxelMotionValidator: the planning map is null");
 }
 
+const std::shared_ptr<const errt::PlanningMap> &errt::VoxelMotionValidator::getMap() const
+{
+    return checker_ ? checker_->getMap() : map_;
+}
+
 bool errt::VoxelMotionValidator::segmentValid(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
 {
-    return map_->inBounds(b) && map_->isSegmentFree(a, b);
+    const PlanningMap &map = *getMap();
+    return map.inBounds(b) && map.isSegmentFree(a, b);
 }
 
 bool errt::VoxelMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -10,6 +10,7 @@
 namespace errt
 {
     OMPL_CLASS_FORWARD(VoxelMotionValidator);
+    class OctoMapValidityChecker;
 
     /**
      * @brief Exact OMPL motion validator for a sphere swept along a straight segment on a PlanningMap.
@@ -23,11 +24,13 @@ namespace errt
     public:
         /**
          * @brief Validate motions on the map of @p si's state validity checker, which must be an
-         * OctoMapValidityChecker. @throws errt::Exception otherwise.
+         * OctoMapValidityChecker. The validator follows that checker: after its setRobotRadius(),
+         * setResolution() or setUnknownIsObstacle(), motions are checked on its new map.
+         * @throws errt::Exception otherwise.
          */
         explicit VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si);
 
-        /** @brief Validate motions on @p map. */
+        /** @brief Validate motions on @p map (always this one). */
         VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const PlanningMap> map);
 
         /** @brief True iff the swept sphere from @p s1 to @p s2 is clear and @p s2 is in bounds. */
@@ -40,13 +43,14 @@ namespace errt
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
 
-        /** @brief The planning map motions are checked on. */
-        const std::shared_ptr<const PlanningMap> &getMap() const { return map_; }
+        /** @brief The planning map motions are checked on now. */
+        const std::shared_ptr<const PlanningMap> &getMap() const;
 
     private:
         bool segmentValid(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
 
         StatePosition position_;
-        std::shared_ptr<const PlanningMap> map_;
+        std::shared_ptr<const OctoMapValidityChecker> checker_;  ///< followed when built from it, else null
+        std::shared_ptr<const PlanningMap> map_;                 ///< the explicit map, else null
     };
 }  // namespace errt

@@ -101,3 +101,27 @@ TEST(VoxelMotionValidator, NeedsAnOctoMapChecker)
     si->setStateValidityChecker([](const ob::State *) { return true; });
     EXPECT_THROW(errt::VoxelMotionValidator mv(si), errt::Exception);
 }
+
+TEST(VoxelMotionValidator, FollowsTheCheckersSetters)
+{
+    // A motion passing the pillar's edge at 0.35 m: clear for a 0.3 m robot, blocked for a 0.4 m one. The validator
+    // built from the checker used the map it had at construction, so after setRobotRadius(0.4) the fatter robot
+    // still squeezed past.
+    Fixture f(0.3);
+    const double c = 0.35 * std::sqrt(2.0);
+    const Eigen::Vector3d a(1.0, 7.0 - c, 1.5), b(7.0 - c, 1.0, 1.5);
+    EXPECT_TRUE(f.check(a, b));
+    auto checker = std::dynamic_pointer_cast<errt::OctoMapValidityChecker>(f.si->getStateValidityChecker());
+    ASSERT_TRUE(checker);
+    checker->setRobotRadius(0.4);
+    EXPECT_EQ(f.mv->getMap(), checker->getMap());
+    EXPECT_FALSE(f.check(a, b));
+    checker->setRobotRadius(0.3);
+    EXPECT_TRUE(f.check(a, b));
+
+    // A validator given its map keeps it.
+    auto fixed = std::make_shared<errt::VoxelMotionValidator>(f.si, checker->getMap());
+    const auto before = fixed->getMap();
+    checker->setRobotRadius(0.4);
+    EXPECT_EQ(fixed->getMap(), before);
+}
