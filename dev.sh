@@ -2,7 +2,7 @@
 # One entry point for setting up, building and running ERRT on Debian 12.
 #
 #   ./dev.sh run [ARGS] install what is missing, build, run the main job: `errt explore` on the built-in cave
-#                       (extra ARGS go to `errt explore`, e.g. --seed 2)
+#                       (extra ARGS go to `errt explore` and replace the defaults, e.g. --seed 2)
 #   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
 #   ./dev.sh results    regenerate the figures and tables of docs/results.md (about 10 minutes)
 #   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
@@ -53,7 +53,8 @@ configure_and_build() {  # configure_and_build <dir> [cmake args...]
 }
 
 run_consumer() {  # build tests/consumer against an installed copy of the package
-  local prefix="$PWD/$BUILD_DIR/install"
+  local prefix="$BUILD_DIR/install"
+  [ "${BUILD_DIR#/}" != "$BUILD_DIR" ] || prefix="$PWD/$prefix"
   cmake --install "$BUILD_DIR" --prefix "$prefix" >/dev/null
   cmake -S tests/consumer -B "$BUILD_DIR/consumer" -DCMAKE_PREFIX_PATH="$prefix" >"$BUILD_DIR/consumer.log" 2>&1 ||
     { cat "$BUILD_DIR/consumer.log"; return 1; }
@@ -73,9 +74,18 @@ case "$cmd" in
     install_deps
     mkdir -p "$BUILD_DIR"
     configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF
-    # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out.
-    out=${OUT_DIR:-results/cave}
-    "$BUILD_DIR/src/cli/errt" explore --world cave --tuning greedy --seed 1 --out "$out" "$@"
+    # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out. An option
+    # given in ARGS replaces its default here (CLI11 refuses an option given twice).
+    args=()
+    for default in "--world cave" "--tuning greedy" "--seed 1" "--out ${OUT_DIR:-results/cave}"; do
+      option=${default%% *}
+      given=0
+      for a in "$@"; do
+        [ "$a" = "$option" ] || [ "${a#"$option"=}" != "$a" ] && given=1
+      done
+      [ $given -eq 1 ] || args+=("$option" "${default#* }")
+    done
+    "$BUILD_DIR/src/cli/errt" explore "${args[@]}" "$@"
     ;;
   results)
     # docs/results.md: the cave experiment (10 greedy + 10 conservative missions), the baselines side by side, and
@@ -97,19 +107,20 @@ case "$cmd" in
   test)
     install_deps
     mkdir -p "$BUILD_DIR"
-    configure_and_build "$BUILD_DIR"
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    # Tests, benchmarks and examples on explicitly: `run` and `results` switch them off in the same cache.
+    configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=ON -DERRT_BUILD_BENCHMARKS=ON -DERRT_BUILD_EXAMPLES=ON
+    ctest --test-dir "$BUILD_DIR" --output-on-failure --no-tests=error -j "$JOBS"
     run_consumer
     ;;
   sanitize)
     install_deps
     BUILD_DIR=build-sanitize
     mkdir -p "$BUILD_DIR"
-    configure_and_build "$BUILD_DIR" -DERRT_SANITIZE=ON -DERRT_BUILD_BENCHMARKS=OFF -DERRT_BUILD_EXAMPLES=OFF \
+    configure_and_build "$BUILD_DIR" -DERRT_SANITIZE=ON -DERRT_BUILD_TESTS=ON -DERRT_BUILD_BENCHMARKS=OFF -DERRT_BUILD_EXAMPLES=OFF \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo
     # assimp 5.2 leaks its partly built scene on malformed meshes (tests/fuzz/lsan.supp); ERRT's own leaks still fail.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
-      ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+      ctest --test-dir "$BUILD_DIR" --output-on-failure --no-tests=error -j "$JOBS"
     ;;
   fuzz)
     # tests/fuzz/run_fuzzers.sh: clang build of the library and the four fuzz targets, each run on its seed corpus.

@@ -1,6 +1,6 @@
 // ERRT as a drop-in OMPL planner: one RRT* tree grown towards several goals at once on an OctoMap, one candidate
-// path per goal, the shortest selected (the default evaluation). The same program works with RRTstar and a
-// single goal by swapping two lines.
+// path per goal, the shortest selected (the default evaluation). The planner is set up as RRTstar would be;
+// the candidates it reports (getCandidates, getSelected) are ERRT's own.
 #include <errt/errt.h>
 
 #include <octomap/OcTree.h>

@@ -8,7 +8,10 @@
 
 void errt::cli::registerBenchCommand(CLI::App &app)
 {
-    CLI::App *bench = app.add_subcommand("bench", "Benchmarks: exploration missions over seeds, tunings and worlds");
+    CLI::App *bench = app.add_subcommand(
+        "bench",
+        "Benchmarks: exploration missions over seeds, tunings and worlds (exploration, merge) and planning calls "
+        "on saved snapshots (planning)");
     bench->require_subcommand(1);
     // Exploration missions and the merging of their shards (BenchExploration.cpp).
     registerBenchExplorationCommand(*bench);
