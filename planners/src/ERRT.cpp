@@ -211,9 +211,10 @@ void errt::ERRT::evaluateCandidates(std::vector<Candidate> &candidates, const ob
         evaluateWithObjective(candidates, ptc);
         return;
     }
+    // Any other objective: the improved path's cost under it (the path length for OMPL's default objective).
     for (Candidate &c : candidates)
         if (c.reached && c.path)
-            c.cost = c.length;
+            c.cost = c.path->cost(opt_).value();
 }
 
 void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
@@ -379,12 +380,18 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
     stage = ompl::time::now();
     if (goalsReached_.load() > 0)
         evaluateCandidates(candidates_, ptc);
+    // An evaluator's and the ExplorationObjective's costs are totals, the least wins; the default evaluation's
+    // are the objective's own costs, compared as the objective compares them.
+    const bool objectiveCosts = !evaluator_ && !std::dynamic_pointer_cast<ExplorationObjective>(opt_);
+    const auto better = [&](double a, double b) {
+        return objectiveCosts ? opt_->isCostBetterThan(ob::Cost(a), ob::Cost(b)) : a < b;
+    };
     for (std::size_t i = 0; i < candidates_.size(); ++i)
     {
         const Candidate &c = candidates_[i];
         if (!c.reached || !c.path || std::isnan(c.cost))
             continue;  // unreached, unimproved (interrupted) or excluded
-        if (selected_ < 0 || c.cost < candidates_[static_cast<std::size_t>(selected_)].cost)
+        if (selected_ < 0 || better(c.cost, candidates_[static_cast<std::size_t>(selected_)].cost))
             selected_ = static_cast<int>(i);
     }
     times_.evaluation = secondsSince(stage);
@@ -422,11 +429,9 @@ void errt::ERRT::extractCandidates(const MultiGoalRegion &goals, const ob::Plann
     const std::size_t n = goals.getGoalCount();
     candidates_.assign(n, Candidate{});
     candidateMotions_.assign(n, nullptr);
-    const TrajectoryImprover improver(si_, exploration_.interpolationSpacing);
-    bool improvedAny = false;
     Motion probe(si_);
     std::vector<Motion *> inside;
-    unsigned int reached = 0;
+    std::vector<std::size_t> reached;
     for (std::size_t i = 0; i < n; ++i)
     {
         Candidate &c = candidates_[i];
@@ -440,28 +445,38 @@ void errt::ERRT::extractCandidates(const MultiGoalRegion &goals, const ob::Plann
                 best = m;
         if (best == nullptr)
             continue;
-        ++reached;
+        reached.push_back(i);
         c.reached = true;
         c.treeCost = best->cost.value();
         candidateMotions_[i] = best;
-        std::vector<const ob::State *> chain;
-        for (const Motion *m = best; m != nullptr; m = m->parent)
-            chain.push_back(m->state);
-        std::reverse(chain.begin(), chain.end());
         c.treePath = std::make_shared<og::PathGeometric>(si_);
-        for (const ob::State *s : chain)
-            c.treePath->append(s);
-        if (improvedAny && ptc())
-        {
-            c.interrupted = true;  // reached, tree path kept, not improved: no candidate path
-            continue;
-        }
-        c.path = std::make_shared<og::PathGeometric>(improver.improve(chain, goals.getGoal(i), &c.goalConnected));
-        c.length = c.path->length();
-        improvedAny = true;
+        for (const Motion *m = best; m != nullptr; m = m->parent)
+            c.treePath->append(m->state);
+        c.treePath->reverse();
     }
     si_->freeState(probe.state);
-    goalsReached_.store(reached);
+    goalsReached_.store(static_cast<unsigned int>(reached.size()));
+
+    // Improved in order of tree cost (then goal index): when the termination condition fires here, the candidates
+    // improved so far are the tree's best, not the first goals in order. Once it has fired, at least one is still
+    // improved; the others keep their tree path and are marked interrupted.
+    std::stable_sort(reached.begin(), reached.end(), [&](std::size_t a, std::size_t b) {
+        return opt_->isCostBetterThan(candidateMotions_[a]->cost, candidateMotions_[b]->cost);
+    });
+    const TrajectoryImprover improver(si_, exploration_.interpolationSpacing);
+    std::vector<const ob::State *> chain;
+    for (std::size_t k = 0; k < reached.size(); ++k)
+    {
+        Candidate &c = candidates_[reached[k]];
+        if (k > 0 && ptc())
+        {
+            c.interrupted = true;
+            continue;
+        }
+        chain.assign(c.treePath->getStates().begin(), c.treePath->getStates().end());
+        c.path = std::make_shared<og::PathGeometric>(improver.improve(chain, goals.getGoal(c.goal), &c.goalConnected));
+        c.length = c.path->length();
+    }
 }
 
 void errt::ERRT::getPlannerData(ob::PlannerData &data) const

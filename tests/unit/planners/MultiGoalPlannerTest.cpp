@@ -13,6 +13,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -485,6 +486,51 @@ TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
     EXPECT_EQ(improvedCount, 1u);
     EXPECT_EQ(planner->getSelected(), improved);
     ASSERT_TRUE(map.pdef->hasExactSolution());
+    // The one improved is the reached goal of least tree cost, not the first reached in goal order (goal 0, at
+    // (4, 13) behind the pillar, was improved before and selected, 5 m longer than the best).
+    ASSERT_GE(improved, 0);
+    for (const auto &c : cands)
+    {
+        if (c.reached)
+        {
+            EXPECT_LE(cands[static_cast<std::size_t>(improved)].treeCost, c.treeCost) << c.goal;
+        }
+    }
+    EXPECT_NE(improved, 0);
+}
+
+TEST(ERRTMultiGoal, DefaultEvaluationReportsTheObjectivesOwnCost)
+{
+    // A user objective that is not an ExplorationObjective: twice the path length, satisfied below 6. The
+    // candidates' costs, the selection and the solution's cost and "optimized" flag are the objective's; the
+    // solution reported the length (half the cost) and so claimed to meet a threshold it did not.
+    ompl::RNG::setSeed(11);
+    Map map;
+    map.addDefaultGoals();
+    auto twice = std::make_shared<ob::MultiOptimizationObjective>(map.si);
+    twice->addObjective(std::make_shared<ob::PathLengthOptimizationObjective>(map.si), 1.0);
+    twice->addObjective(std::make_shared<ob::PathLengthOptimizationObjective>(map.si), 1.0);
+    twice->setCostThreshold(ob::Cost(6.0));
+    map.pdef->setOptimizationObjective(twice);
+    auto planner = makePlanner(map, 1500);
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &cands = planner->getCandidates();
+    const int selected = planner->getSelected();
+    ASSERT_GE(selected, 0);
+    for (const auto &c : cands)
+    {
+        if (!c.path)
+            continue;
+        EXPECT_NEAR(c.cost, 2.0 * c.length, 1e-9 * c.length) << c.goal;
+        EXPECT_LE(cands[static_cast<std::size_t>(selected)].cost, c.cost) << c.goal;
+    }
+    const ob::PlannerSolution &solution = map.pdef->getSolutions().front();
+    EXPECT_NEAR(solution.cost_.value(), 2.0 * cands[static_cast<std::size_t>(selected)].length, 1e-9);
+    EXPECT_EQ(solution.optimized_, solution.cost_.value() <= 6.0);
+    // The shortest of these paths, to (5, 5), is 4.2 m long: its length is below the threshold, its cost is not.
+    EXPECT_LT(cands[static_cast<std::size_t>(selected)].length, 6.0);
+    EXPECT_GT(solution.cost_.value(), 6.0);
+    EXPECT_FALSE(solution.optimized_);
 }
 
 TEST(ERRTMultiGoal, TightTimeBudgetEndsTheCall)

@@ -25,7 +25,10 @@ namespace errt
         std::shared_ptr<ompl::geometric::PathGeometric> path;
         /** @brief Length of @c path (sum of state distances). */
         double length{std::numeric_limits<double>::infinity()};
-        /** @brief Path-level cost from the candidate evaluator (default: length); the least is selected. */
+        /**
+         * @brief Path-level cost from the candidate evaluator, the least selected (default without an
+         * ExplorationObjective: the path's cost under the problem's objective, as the objective ranks it).
+         */
         double cost{std::numeric_limits<double>::infinity()};
         /** @brief Information gain nu of @c path when the evaluation computed it, else NaN. */
         double informationGain{std::numeric_limits<double>::quiet_NaN()};

@@ -42,7 +42,8 @@ namespace errt
      * throw errt::Exception.
      *
      * Termination: the condition given to solve() bounds the tree (with `iter`) and is checked again between the
-     * candidates of the later stages: once it has fired, at least one reached candidate is still improved and
+     * candidates of the later stages (improvement runs in order of tree cost): once it has fired, the reached
+     * candidate of least tree cost is still improved and
      * evaluated, the others that could still win are marked Candidate::interrupted (pruned ones stay pruned), and
      * the best candidate evaluated so far is selected.
      * @par External documentation
@@ -140,7 +141,8 @@ namespace errt
          * @brief Replace the candidate evaluator; an empty function restores the default: with an
          * errt::ExplorationObjective as the problem's objective its path-level totals (nu == 0 and non-converged
          * NMPC solves excluded, exact lower-bound pruning of NMPC solves unless the `pruning` parameter is 0, the
-         * termination condition checked before each solve), else cost = length.
+         * termination condition checked before each solve), else the improved path's cost under the problem's
+         * objective, the objective's preferred one selected.
          */
         void setCandidateEvaluator(CandidateEvaluator evaluator);
         /** @brief As setCandidateEvaluator(), for an evaluator that takes the termination condition. */
