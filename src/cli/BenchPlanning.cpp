@@ -270,7 +270,7 @@ namespace
                 << std::setprecision(3) << std::setw(11) << medianOf(time) << std::setprecision(2) << std::setw(10)
                 << medianOf(length) << std::setprecision(0) << std::setw(9) << medianOf(gain) << std::setprecision(2)
                 << std::setw(11) << medianOf(actuation) << std::setw(11) << medianOf(total) << "\n"
-                << std::defaultfloat;
+                << std::defaultfloat << std::setprecision(6);  // the stream's defaults again (the start lines)
         }
     }
 
@@ -357,13 +357,16 @@ namespace
                     {
                         planner->setExplorationParameters(p);
                         const auto evaluator = setup.evaluator;
-                        planner->setCandidateEvaluator([evaluator](std::vector<errt::Candidate> &candidates) {
-                            evaluator->evaluate(candidates);
-                            const auto &evaluations = evaluator->getEvaluations();
-                            for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
-                                if (candidates[i].reached && candidates[i].path)
-                                    candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
-                        });
+                        // The run's time limit reaches the NMPC stage too, as in `errt plan`.
+                        planner->setTerminableEvaluator(
+                            [evaluator](std::vector<errt::Candidate> &candidates,
+                                        const ompl::base::PlannerTerminationCondition &ptc) {
+                                evaluator->evaluate(candidates, ptc);
+                                const auto &evaluations = evaluator->getEvaluations();
+                                for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
+                                    if (candidates[i].reached && candidates[i].path)
+                                        candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
+                            });
                     }
                     else
                     {
