@@ -698,7 +698,10 @@ double errt::PlanningMap::distanceToBlocked(const Eigen::Vector3d &p) const
             best2 = std::min(best2, std::max(0.0, std::min(lo, hi)) * std::max(0.0, std::min(lo, hi)));
         }
     }
-    const int maxK = dims_.maxCoeff() + 1;
+    // The last shell that still meets the grid, measured from c (which may lie outside it).
+    int maxK = 0;
+    for (int i = 0; i < 3; ++i)
+        maxK = std::max({maxK, c[i], dims_[i] - 1 - c[i]});
     for (int k = 0; k <= maxK; ++k)
     {
         const double minGap = std::max(0, k - 1) * resolution_;

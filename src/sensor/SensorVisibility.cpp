@@ -256,12 +256,15 @@ std::vector<std::uint8_t> errt::SensorVisibility::viewpointCandidateMask() const
 {
     const PlanningMap &m = *map_;
     const double inv = 1.0 / m.resolution();
-    // Voxel offsets k (target - viewpoint, both centres) that can lie in the view extent.
+    // Voxel offsets k (target - viewpoint, both centres) that can lie in the view extent; no offset reaches
+    // further than the grid, so a longer range is clamped to it before the conversion to int (a range of 1e10 m
+    // overflowed it, and the mask came out empty).
+    const double reach = static_cast<double>(m.dims().maxCoeff());
     Eigen::Vector3i lo, hi;
     for (int i = 0; i < 3; ++i)
     {
-        lo[i] = static_cast<int>(std::ceil(extent_.min[i] * inv - kIndexSlack));
-        hi[i] = static_cast<int>(std::floor(extent_.max[i] * inv + kIndexSlack));
+        lo[i] = static_cast<int>(std::ceil(std::max(extent_.min[i] * inv - kIndexSlack, -reach)));
+        hi[i] = static_cast<int>(std::floor(std::min(extent_.max[i] * inv + kIndexSlack, reach)));
     }
     std::vector<std::uint8_t> a(frontier_), b(frontier_.size());
     detail::windowAny(a, b, m.dims(), 0, lo.x(), hi.x());

@@ -236,6 +236,20 @@ TEST(PlanningMap, OutsideTheGridIsUnknown)
     EXPECT_TRUE(std::isinf(lenient.distanceToBlocked({2, 2, 2})));
 }
 
+TEST(PlanningMap, DistanceToBlockedFromOutsideTheGrid)
+{
+    // A 2 m grid whose x = 0 layer is occupied; unknown space does not block, so a point outside the grid is
+    // measured to that layer. The shell search stopped after dims + 1 shells around the point, short of the
+    // grid, and returned infinity.
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {2, 2, 2}, false);
+    errt::test::fillBox(*tree, {0, 0, 0}, {1, 2, 2}, true);
+    PlanningMap lenient(tree, box({0, 0, 0}, {2, 2, 2}), opts(0.1, 0.0, false));
+    EXPECT_NEAR(lenient.distanceToBlocked({3, 1, 1}), 2.0, 1e-12);
+    EXPECT_NEAR(lenient.distanceToBlocked({7.5, 1, 1}), 6.5, 1e-12);
+    EXPECT_NEAR(lenient.distanceToBlocked({1.5, 1, 6}), std::hypot(0.5, 4.0), 1e-12);
+}
+
 TEST(PlanningMap, RayBlockedBySingleUnknownVoxel)
 {
     auto tree = errt::test::makeTree(1.0);

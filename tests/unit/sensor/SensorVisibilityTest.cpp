@@ -188,6 +188,20 @@ TEST(SensorVisibility, ViewpointMaskContainsEveryFreeCentreThatSeesUnknown)
     }
 }
 
+TEST(SensorVisibility, ViewpointMaskOfAHugeRangeIsThatOfARangeSpanningTheGrid)
+{
+    // The view extent in voxels was converted to int unclamped: from 1e10 m on it overflowed, the mask came out
+    // empty and goal generation reported "no goal exists" (exploration complete).
+    auto tree = errt::test::randomTree(1.0, {12, 10, 5}, 0.15, 0.12, 44);
+    auto map = makeMap(tree, {12, 10, 5});
+    const auto spanning = SensorVisibility(map, std::make_shared<LidarModel>(100.0, 0.6, 0.1)).viewpointCandidateMask();
+    ASSERT_GT(std::count(spanning.begin(), spanning.end(), std::uint8_t{1}), 0);
+    for (const double range : {1e9, 1e10, 1e300})
+        EXPECT_EQ(SensorVisibility(map, std::make_shared<LidarModel>(range, 0.6, 0.1)).viewpointCandidateMask(),
+                  spanning)
+            << range;
+}
+
 TEST(SensorVisibility, NonFiniteSensorSeesNothing)
 {
     auto tree = errt::test::randomTree(1.0, {6, 6, 4}, 0.1, 0.3, 3);
