@@ -599,12 +599,17 @@ bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3
     long long idx = allInside ? static_cast<long long>(linear(x, y, z)) : 0;
     // Steps needed without ties: the traversal ends after at most this many voxels.
     int remaining = std::abs(lx - x) + std::abs(ly - y) + std::abs(lz - z);
+    // Crossings closer than kTieTolerance (a fraction of the segment) count as one edge or corner crossing: the
+    // crossing times are sums of rounded steps, so an exact tie could come out a few ulp apart (0.5 / 7 + 3 / 7 =
+    // 0.49999999999999994) and its side voxels be missed in one direction of the segment but not the other.
+    constexpr double kTieTolerance = 1e-9;
     while (remaining > 0)
     {
         const double t = std::min({tx, ty, tz});
         if (t > 1.0)
             break;
-        const bool bx = tx == t, by = ty == t, bz = tz == t;
+        const double tie = t + kTieTolerance;
+        const bool bx = tx <= tie, by = ty <= tie, bz = tz <= tie;
         const int tied = bx + by + bz;
         if (tied == 1)
         {

@@ -250,6 +250,43 @@ TEST(PlanningMap, DistanceToBlockedFromOutsideTheGrid)
     EXPECT_NEAR(lenient.distanceToBlocked({1.5, 1, 6}), std::hypot(0.5, 4.0), 1e-12);
 }
 
+TEST(PlanningMap, RayThroughAVoxelCornerIsBlockedInBothDirections)
+{
+    // (0.5, 0.5) -> (1.5, 7.5) passes through the corner (1, 4) of the occupied voxel (1, 3) at t = 0.5 exactly;
+    // its crossing time of y = 4, summed in steps of 1/7, came out 0.49999999999999994, so the forward ray missed
+    // the corner (not blocked) while the reverse ray hit it.
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {3, 9, 3}, false);
+    errt::test::setVoxel(*tree, 1, 3, 1, true);
+    PlanningMap map(tree, box({0, 0, 0}, {3, 9, 3}), opts(0.1, 0.0, false));
+    const Vector3d a(0.5, 0.5, 1.5), b(1.5, 7.5, 1.5);
+    const auto forward = map.castRay(a, b), backward = map.castRay(b, a);
+    EXPECT_TRUE(forward.blocked);
+    EXPECT_TRUE(backward.blocked);
+    EXPECT_EQ(forward.voxel, Vector3i(1, 3, 1));
+    EXPECT_EQ(backward.voxel, Vector3i(1, 3, 1));
+}
+
+TEST(PlanningMap, RaysBetweenVoxelCentresAreBlockedAlikeInBothDirections)
+{
+    // Rays between voxel centres pass through edges and corners often; with both end voxels exempt the answer must
+    // not depend on the direction. A 0.5 m grid, so that the coordinates are not small integers.
+    auto tree = errt::test::randomTree(0.5, {16, 16, 6}, 0.08, 0.08, 5);
+    PlanningMap map(tree, box({0, 0, 0}, {8, 8, 3}), opts(0.1, 0.0, false));
+    std::mt19937 rng(9);
+    std::uniform_int_distribution<int> xy(0, 15), z(0, 5);
+    std::size_t checked = 0;
+    for (int k = 0; k < 20000; ++k)
+    {
+        const Vector3d a = map.centerOf(Vector3i(xy(rng), xy(rng), z(rng)));
+        const Vector3d b = map.centerOf(Vector3i(xy(rng), xy(rng), z(rng)));
+        ASSERT_EQ(map.castRay(a, b, true, false).blocked, map.castRay(b, a, true, false).blocked)
+            << a.transpose() << " -> " << b.transpose();
+        ++checked;
+    }
+    EXPECT_EQ(checked, 20000u);
+}
+
 TEST(PlanningMap, RayBlockedBySingleUnknownVoxel)
 {
     auto tree = errt::test::makeTree(1.0);
