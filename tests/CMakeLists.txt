@@ -82,7 +82,7 @@ errt_add_test(test_baselines
 )
 target_compile_definitions(test_baselines PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # `errt plan` end to end on the shipped partial cave map (tests/cli/PlanCliTest.cmake).
-foreach(case json rrtstar missing_map start_outside start_unknown config_preset config_file config_unknown_key
+foreach(case json rrtstar baselines missing_map start_outside start_unknown config_preset config_file config_unknown_key
              config_out_of_range config_wrong_type config_duplicate_key map_dependent_errors)
   add_test(NAME cli_plan_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DMAP=${CMAKE_CURRENT_SOURCE_DIR}/data/cave1_known30.bt

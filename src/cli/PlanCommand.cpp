@@ -163,6 +163,11 @@ namespace
         }
         j["candidates"] = candidates;
         j["selected"] = r.selected >= 0 ? nlohmann::json(r.selected) : nlohmann::json(nullptr);
+        // The plan of every planner (the baselines have no candidates): empty when nothing was selected.
+        nlohmann::json plan = nlohmann::json::array();
+        for (const Eigen::Vector3d &q : r.path)
+            plan.push_back(point(q));
+        j["path"] = plan;
         std::cout << j.dump(2) << std::endl;
     }
 }  // namespace

@@ -54,6 +54,27 @@ function(check_plan planner)
     message(FATAL_ERROR "${planner}: selected candidate: reached ${reached}, gain ${gain}, ${points} points from "
                         "(${x}, ${y})")
   endif()
+  # The top-level path is the selected candidate's.
+  string(JSON plan_points LENGTH "${OUT}" path)
+  math(EXPR k "${points} - 1")
+  string(JSON last GET "${OUT}" path ${k})
+  string(JSON last_candidate GET "${OUT}" candidates ${selected} path ${k})
+  if(NOT plan_points EQUAL points OR NOT last STREQUAL last_candidate)
+    message(FATAL_ERROR "${planner}: path has ${plan_points} points ending ${last}, the selected candidate ${points} "
+                        "ending ${last_candidate}")
+  endif()
+endfunction()
+
+# check_baseline(<planner>): an NBV-style or frontier plan has no candidates, and its path in the JSON.
+function(check_baseline planner)
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --goals 10 --iterations 500 --seed 2 --planner ${planner} --json)
+  string(JSON status GET "${OUT}" status)
+  string(JSON points LENGTH "${OUT}" path)
+  string(JSON x GET "${OUT}" path 0 0)
+  string(JSON y GET "${OUT}" path 0 1)
+  if(NOT status STREQUAL "selected" OR points LESS 2 OR NOT x EQUAL 10.5 OR NOT y EQUAL 17.5)
+    message(FATAL_ERROR "${planner}: status '${status}', ${points} path points from (${x}, ${y})\n${OUT}")
+  endif()
 endfunction()
 
 # expect_json(<expected> <path...>): the JSON value at <path> of the last output.
@@ -74,6 +95,9 @@ if(CASE STREQUAL "json")
   check_plan(errt)
 elseif(CASE STREQUAL "rrtstar")
   check_plan(rrtstar)
+elseif(CASE STREQUAL "baselines")
+  check_baseline(nbvp)
+  check_baseline(frontier)
 elseif(CASE STREQUAL "missing_map")
   run("--map: .*no such file" plan --map "${MAP}.missing" --start 10.5 17.5 1.5)
 elseif(CASE STREQUAL "start_outside")
