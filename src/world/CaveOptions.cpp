@@ -3,6 +3,7 @@
 #include "common/MessageText.h"
 
 #include <errt/Exception.h>
+#include <errt/world/World.h>
 
 #include <cmath>
 #include <sstream>
@@ -79,6 +80,18 @@ bool errt::CaveOptions::isValid(std::string *error) const
         else if (std::round(n) > 32768.0)
             fail(std::string(axis) + " = " + numberText(size[a]) + " m exceeds OctoMap's 32768 voxels of " +
                  numberText(resolution) + " m");
+    }
+    if (e.empty())
+    {
+        // The world the cave becomes must fit World's limit; checked here, before any grid is allocated.
+        double voxels = 1.0;
+        for (int a = 0; a < 3; ++a)
+            voxels *= std::round(size[a] / resolution);
+        if (voxels > static_cast<double>(World::kMaxVoxels))
+            fail("size " + numberText(size.x()) + " x " + numberText(size.y()) + " x " + numberText(size.z()) +
+                 " m at resolution " + numberText(resolution) + " m is " +
+                 std::to_string(static_cast<std::uint64_t>(voxels)) + " voxels, more than the " +
+                 std::to_string(World::kMaxVoxels) + " a world may hold");
     }
     count("rooms", rooms, 1, 100000);
     count("voids", voids, 0, 100000);

@@ -331,6 +331,11 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
         throw Exception(where + ": a grid of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
                         std::to_string(dims.z()) + " voxels at " + numberText(res) + " m exceeds maxVoxels " +
                         std::to_string(options.maxVoxels) + "; use a coarser resolution or raise the limit");
+    // The world it becomes must fit World's limit too: checked before the voxelisation spends time and memory.
+    if (total > static_cast<long double>(World::kMaxVoxels))
+        throw Exception(where + ": a grid of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
+                        std::to_string(dims.z()) + " voxels at " + numberText(res) + " m is more than the " +
+                        std::to_string(World::kMaxVoxels) + " voxels a world may hold; use a coarser resolution");
     report.dims = dims;
     report.gridBounds.min = origin * res;
     report.gridBounds.max = (origin + dims.cast<double>()) * res;

@@ -314,6 +314,10 @@ TEST(CaveGenerator, InvalidOptionsNameTheOption)
     EXPECT_TRUE(CaveOptions::largeBenchmark().isValid());
     o.resolution = -1.0;
     expectInvalid(o, "resolution");
+    // Larger than a world may hold: refused by the options, before a grid is allocated.
+    o = CaveOptions::paperCave();
+    o.resolution = 0.025;
+    expectInvalid(o, "186624000 voxels, more than the 67108864 a world may hold");
     o = CaveOptions::paperCave();
     o.resolution = std::numeric_limits<double>::quiet_NaN();
     expectInvalid(o, "resolution");

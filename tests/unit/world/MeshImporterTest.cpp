@@ -573,6 +573,11 @@ TEST(MeshImporter, OptionErrors)
     o.maxVoxels = 1000000;
     expectError([&] { MeshImporter::fromTriangles(room, o, "room"); },
                 {"602 x 402 x 302 voxels at 0.01 m exceeds maxVoxels 1000000"});
+    // Within maxVoxels (the default 200 M) but larger than a world may hold: refused before the voxelisation
+    // (a 41 m box at 0.1 m ran 31 s and took 0.8 GB before World refused it).
+    o = at(0.01);
+    expectError([&] { MeshImporter::fromTriangles(room, o, "room"); },
+                {"602 x 402 x 302 voxels at 0.01 m is more than the 67108864 voxels a world may hold"});
     o = at(1e-5);
     expectError([&] { MeshImporter::fromTriangles(room, o, "room"); }, {"OctoMap holds at most"});
 }
