@@ -1,6 +1,7 @@
 #include <errt/world/MeshImporter.h>
 
 #include "common/MessageText.h"
+#include "sensor/WindowAny.h"
 
 #include <errt/Exception.h>
 #include <errt/world/VoxelGrid.h>
@@ -259,6 +260,8 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
         throw Exception(where + ": scale " + numberText(options.scale) + " must be positive and finite");
     if (options.padding < 0 || options.padding > 16)
         throw Exception(where + ": padding " + std::to_string(options.padding) + " must lie in [0, 16] voxels");
+    if (!std::isfinite(options.startClearance) || options.startClearance < 0.0)
+        throw Exception(where + ": startClearance " + numberText(options.startClearance) + " must be finite and >= 0");
     if (options.start && !options.start->allFinite())
         throw Exception(where + ": the start must be a finite point");
 
@@ -519,7 +522,9 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
         states[i] = static_cast<std::uint8_t>(VoxelState::Free);
     if (!start)
     {
-        // The free voxel nearest the centre of the component's box (first in index order on ties).
+        // The free voxel nearest the centre of the component's box (first in index order on ties), among those
+        // startClearance clear of every other voxel along each axis when there are any. A voxel k voxels away along
+        // an axis is (k - 0.5) voxels from this centre: the voxels within `reach` can be too close.
         Vec3 cmin = Vec3::Constant(std::numeric_limits<double>::infinity()), cmax = -cmin;
         for (std::uint32_t i : members)
         {
@@ -529,16 +534,35 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
         }
         const Vec3 mid = 0.5 * (cmin + cmax);
         std::sort(members.begin(), members.end());
-        double bestDistance = std::numeric_limits<double>::infinity();
-        for (std::uint32_t i : members)
+        const int reach = static_cast<int>(std::ceil(options.startClearance / res + 0.5 - 1e-9)) - 1;
+        std::vector<std::uint8_t> crowded;
+        if (reach > 0)
         {
-            const Vec3 c = grid.centerOf(grid.voxelAt(i));
-            const double dist = (c - mid).squaredNorm();
-            if (dist < bestDistance)
+            std::vector<std::uint8_t> blocked(states.size());
+            for (std::size_t i = 0; i < states.size(); ++i)
+                blocked[i] = states[i] != static_cast<std::uint8_t>(VoxelState::Free);
+            crowded.resize(states.size());
+            detail::windowAny(blocked, crowded, dims, 0, -reach, reach);
+            detail::windowAny(crowded, blocked, dims, 1, -reach, reach);
+            detail::windowAny(blocked, crowded, dims, 2, -reach, reach);
+        }
+        for (const bool clearOnly : {true, false})
+        {
+            double bestDistance = std::numeric_limits<double>::infinity();
+            for (std::uint32_t i : members)
             {
-                bestDistance = dist;
-                start = c;
+                if (clearOnly && !crowded.empty() && crowded[i])
+                    continue;
+                const Vec3 c = grid.centerOf(grid.voxelAt(i));
+                const double dist = (c - mid).squaredNorm();
+                if (dist < bestDistance)
+                {
+                    bestDistance = dist;
+                    start = c;
+                }
             }
+            if (start)
+                break;
         }
     }
     report.start = *start;

@@ -310,9 +310,38 @@ TEST(MeshImporter, BoxRoomAtHalfMetre)
     EXPECT_EQ(r.dims, Eigen::Vector3i(14, 10, 8));
     EXPECT_GT(r.blockedFaces, 0u);
     EXPECT_EQ(w.counts().free, 552u);
-    // The default start picks the room (552 voxels), not the pillar's inside (24).
+    // The default start picks the room (552 voxels), not the pillar's inside (24), and keeps 0.5 m from everything
+    // along each axis (Options::startClearance): the voxel nearest the room's centre, (2.75, 1.25, 1.25), is 0.25 m
+    // from the pillar, too close for the missions' 0.4 m robot.
     ASSERT_TRUE(w.start());
-    EXPECT_TRUE(w.isFree(*w.start()));
+    EXPECT_TRUE(w.start()->isApprox(Vec3(2.75, 0.75, 1.25))) << w.start()->transpose();
+    auto clearAround = [](const World &world, const Vec3 &c, double h) {
+        for (double dx : {-h, 0.0, h})
+            for (double dy : {-h, 0.0, h})
+                for (double dz : {-h, 0.0, h})
+                    if (!world.isFree(c + Vec3(dx, dy, dz)))
+                        return false;
+        return true;
+    };
+    EXPECT_TRUE(clearAround(w, *w.start(), 0.49));
+    MeshImporter::Options nearest = at(0.5);
+    nearest.startClearance = 0.0;
+    const World w0 = MeshImporter::import(kMeshDir + "/box_room.stl", nearest);
+    ASSERT_TRUE(w0.start());
+    EXPECT_TRUE(w0.start()->isApprox(Vec3(2.75, 1.25, 1.25))) << w0.start()->transpose();
+    EXPECT_FALSE(clearAround(w0, *w0.start(), 0.49));
+    // A clearance no voxel has: the nearest voxel after all.
+    MeshImporter::Options wide = at(0.5);
+    wide.startClearance = 10.0;
+    const World w10 = MeshImporter::import(kMeshDir + "/box_room.stl", wide);
+    ASSERT_TRUE(w10.start());
+    EXPECT_TRUE(w10.start()->isApprox(Vec3(2.75, 1.25, 1.25))) << w10.start()->transpose();
+    for (const double bad : {-0.1, std::numeric_limits<double>::quiet_NaN()})
+    {
+        MeshImporter::Options o = at(0.5);
+        o.startClearance = bad;
+        expectError([&] { MeshImporter::import(kMeshDir + "/box_room.stl", o); }, {"startClearance"});
+    }
     // The pillar is occupied, its surroundings free.
     for (const Vec3 &p : {Vec3(2.75, 1.75, 0.25), Vec3(3.25, 2.25, 1.5), Vec3(3.0, 2.0, 2.75)})
         EXPECT_FALSE(w.isFree(p)) << p.transpose();
