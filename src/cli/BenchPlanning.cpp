@@ -16,6 +16,7 @@
 #include "BenchPlanning.h"
 
 #include "CliError.h"
+#include "DataDirectories.h"
 #include "IntegerOption.h"
 #include "PlannerOptions.h"
 #include "world/OcTreeFile.h"
@@ -125,11 +126,14 @@ namespace
 
     std::string defaultIndex()
     {
-        for (const std::string &dir : {std::string(ERRT_SNAPSHOT_DIR), std::string(ERRT_INSTALLED_SNAPSHOT_DIR)})
-            if (fs::exists(fs::path(dir) / "snapshots.yaml"))
-                return (fs::path(dir) / "snapshots.yaml").string();
-        throw errt::cli::CliError("--index: no snapshots.yaml in " + std::string(ERRT_SNAPSHOT_DIR) + " or " +
-                                  std::string(ERRT_INSTALLED_SNAPSHOT_DIR) + "; give one with --index");
+        std::string tried;
+        for (const fs::path &dir : errt::cli::dataDirectories(ERRT_SNAPSHOT_DIR, "snapshots"))
+        {
+            if (fs::exists(dir / "snapshots.yaml"))
+                return (dir / "snapshots.yaml").string();
+            tried += (tried.empty() ? "" : ", ") + dir.string();
+        }
+        throw errt::cli::CliError("--index: no snapshots.yaml in " + tried + "; give one with --index");
     }
 
     Eigen::Vector3d vector3(const YAML::Node &node, const std::string &what)

@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 add_executable(errt_cli
   main.cpp
   CliError.cpp
+  DataDirectories.cpp
   WorldCommand.cpp
   NmpcCommand.cpp
   NmpcConfig.cpp
@@ -40,13 +41,15 @@ target_include_directories(errt_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generate
 # The mission pictures are drawn by plot_mission.py, the benchmark's by plot_bench.py (Debian's python3 +
 # matplotlib): found next to the sources in the build tree, or in share/errt/scripts once installed.
 install(PROGRAMS plot_mission.py plot_bench.py DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/scripts)
+# The installed tool also looks next to itself (<bin>/../share/errt), so an install under another prefix than the
+# configured one finds its files (src/cli/DataDirectories.h).
 target_compile_definitions(errt_cli PRIVATE ERRT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  ERRT_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/scripts" ERRT_VERSION="${PROJECT_VERSION}")
+  ERRT_RELATIVE_DATA_DIR="${CMAKE_INSTALL_DATADIR}/errt" ERRT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt"
+  ERRT_VERSION="${PROJECT_VERSION}")
 
 # `errt bench planning` reads the exploration snapshots (benchmarks/data: index snapshots.yaml and the .bt maps) from
 # the source tree, or from share/errt/snapshots once installed.
 install(FILES ${PROJECT_SOURCE_DIR}/benchmarks/data/snapshots.yaml ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known10.bt
   ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known30.bt ${PROJECT_SOURCE_DIR}/benchmarks/data/cave1_known60.bt
   DESTINATION ${CMAKE_INSTALL_DATADIR}/errt/snapshots)
-target_compile_definitions(errt_cli PRIVATE ERRT_SNAPSHOT_DIR="${PROJECT_SOURCE_DIR}/benchmarks/data"
-  ERRT_INSTALLED_SNAPSHOT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/errt/snapshots")
+target_compile_definitions(errt_cli PRIVATE ERRT_SNAPSHOT_DIR="${PROJECT_SOURCE_DIR}/benchmarks/data")

@@ -1,6 +1,7 @@
 #include "MissionOutputs.h"
 
 #include "CliError.h"
+#include "DataDirectories.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -20,9 +21,6 @@
 
 #ifndef ERRT_SCRIPT_DIR
 #define ERRT_SCRIPT_DIR ""
-#endif
-#ifndef ERRT_INSTALLED_SCRIPT_DIR
-#define ERRT_INSTALLED_SCRIPT_DIR ""
 #endif
 
 namespace
@@ -204,15 +202,12 @@ std::string errt::cli::runPlotScript(const std::string &scriptName, const std::v
 {
     namespace fs = std::filesystem;
     fs::path script;
-    for (const char *candidate : {ERRT_SCRIPT_DIR, ERRT_INSTALLED_SCRIPT_DIR})
-    {
-        const fs::path p = fs::path(candidate) / scriptName;
-        if (candidate[0] != '\0' && fs::exists(p))
+    for (const fs::path &directory : dataDirectories(ERRT_SCRIPT_DIR, "scripts"))
+        if (fs::exists(directory / scriptName))
         {
-            script = p;
+            script = directory / scriptName;
             break;
         }
-    }
     if (script.empty())
         return "the plotting script " + scriptName + " was not found";
     const char *python = std::getenv("ERRT_PYTHON");
