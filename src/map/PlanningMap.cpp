@@ -608,7 +608,9 @@ bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3
         const double t = std::min({tx, ty, tz});
         if (t > 1.0)
             break;
-        const double tie = t + kTieTolerance;
+        // Never past the segment's end: an axis crossing just after it would step out of the end voxel (and, with
+        // both ends inside, out of the grid).
+        const double tie = std::min(t + kTieTolerance, 1.0);
         const bool bx = tx <= tie, by = ty <= tie, bz = tz <= tie;
         const int tied = bx + by + bz;
         if (tied == 1)
@@ -703,11 +705,15 @@ double errt::PlanningMap::distanceToBlocked(const Eigen::Vector3d &p) const
             best2 = std::min(best2, std::max(0.0, std::min(lo, hi)) * std::max(0.0, std::min(lo, hi)));
         }
     }
-    // The last shell that still meets the grid, measured from c (which may lie outside it).
-    int maxK = 0;
+    // The shells that meet the grid, measured from c (which may lie outside it): from its distance to the grid box
+    // to the farthest grid voxel.
+    int minK = 0, maxK = 0;
     for (int i = 0; i < 3; ++i)
+    {
+        minK = std::max({minK, -c[i], c[i] - (dims_[i] - 1)});
         maxK = std::max({maxK, c[i], dims_[i] - 1 - c[i]});
-    for (int k = 0; k <= maxK; ++k)
+    }
+    for (int k = minK; k <= maxK; ++k)
     {
         const double minGap = std::max(0, k - 1) * resolution_;
         if (minGap * minGap >= best2)

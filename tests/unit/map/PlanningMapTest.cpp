@@ -248,6 +248,8 @@ TEST(PlanningMap, DistanceToBlockedFromOutsideTheGrid)
     EXPECT_NEAR(lenient.distanceToBlocked({3, 1, 1}), 2.0, 1e-12);
     EXPECT_NEAR(lenient.distanceToBlocked({7.5, 1, 1}), 6.5, 1e-12);
     EXPECT_NEAR(lenient.distanceToBlocked({1.5, 1, 6}), std::hypot(0.5, 4.0), 1e-12);
+    // The shells start at the grid: a point 100 km away is one shell's work, not a million.
+    EXPECT_NEAR(lenient.distanceToBlocked({1e5, 1, 1}), 1e5 - 1.0, 1e-6);
 }
 
 TEST(PlanningMap, RayThroughAVoxelCornerIsBlockedInBothDirections)
@@ -460,4 +462,18 @@ TEST(PlanningMap, PoolFactorIsTheIntegerRatioOfTheResolutionsOrZero)
     EXPECT_EQ(PlanningMap::poolFactor(0.2, 0.5), 0);
     EXPECT_EQ(PlanningMap::poolFactor(1e300, 0.5), 0);
     EXPECT_EQ(PlanningMap::poolFactor(std::nan(""), 0.5), 0);
+}
+
+TEST(PlanningMap, ACrossingJustPastTheEndIsNoTie)
+{
+    // The segment ends 1e-10 before the grid's face y = 3, where its y crossing would come just after its end:
+    // counted as a tie, it stepped out of the end voxel and out of the grid (a read past the grid, and a block
+    // reported at (1, 3, 0) although the segment is free).
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {3, 3, 2}, false);
+    errt::test::setVoxel(*tree, 1, 0, 1, true);
+    PlanningMap map(tree, box({0, 0, 0}, {3, 3, 2}), opts(0.1, 0.0, false));
+    const Vector3d a(0.5, 1.5, 0.5), b(1.0 + 1e-10, 3.0 - 1e-10, 0.5);
+    EXPECT_FALSE(map.castRay(a, b, false, true).blocked);
+    EXPECT_TRUE(map.isSegmentFree(a, b));
 }
