@@ -17,6 +17,8 @@
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
 
+#include "common/MessageText.h"
+
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -34,6 +36,8 @@
 #include <optional>
 #include <sstream>
 #include <string>
+
+using errt::detail::numberText;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -155,7 +159,7 @@ namespace
                     : c.map->stateAt(robot) == errt::VoxelState::Unknown ? "in unknown space"
                     : c.map->stateAt(robot) == errt::VoxelState::Occupied
                         ? "in an occupied voxel"
-                        : "in collision (robot radius " + std::to_string(parameters.robotRadius) + " m)");
+                        : "in collision (robot radius " + numberText(parameters.robotRadius) + " m)");
             c.message = out.str();
             return c;
         }

@@ -1,12 +1,16 @@
 #include <errt/Exception.h>
 #include <errt/planners/MultiGoalRegion.h>
 
+#include "common/MessageText.h"
+
 #include <ompl/base/SpaceInformation.h>
 
 #include <cmath>
 #include <limits>
 #include <ostream>
 #include <string>
+
+using errt::detail::numberText;
 
 namespace ob = ompl::base;
 
@@ -25,7 +29,7 @@ std::size_t errt::MultiGoalRegion::addGoal(const ob::State *state, double radius
     if (state == nullptr)
         throw Exception("MultiGoalRegion::addGoal: the goal state is null");
     if (!std::isfinite(radius) || radius <= 0.0)
-        throw Exception("MultiGoalRegion::addGoal: radius " + std::to_string(radius) + " must be finite and > 0");
+        throw Exception("MultiGoalRegion::addGoal: radius " + numberText(radius) + " must be finite and > 0");
     std::vector<double> reals;
     si_->getStateSpace()->copyToReals(reals, state);
     for (std::size_t k = 0; k < reals.size(); ++k)

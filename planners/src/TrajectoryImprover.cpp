@@ -1,9 +1,13 @@
 #include <errt/Exception.h>
 #include <errt/planners/TrajectoryImprover.h>
 
+#include "common/MessageText.h"
+
 #include <cmath>
 #include <string>
 #include <utility>
+
+using errt::detail::numberText;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -18,8 +22,7 @@ errt::TrajectoryImprover::TrajectoryImprover(ob::SpaceInformationPtr si, double 
 void errt::TrajectoryImprover::setSpacing(double spacing)
 {
     if (!std::isfinite(spacing) || spacing <= 0.0)
-        throw Exception("TrajectoryImprover: interpolation spacing " + std::to_string(spacing) +
-                        " must be finite and > 0");
+        throw Exception("TrajectoryImprover: interpolation spacing " + numberText(spacing) + " must be finite and > 0");
     spacing_ = spacing;
 }
 

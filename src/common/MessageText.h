@@ -9,7 +9,10 @@
 
 namespace errt::detail
 {
-    /** @brief @p v as a stream prints it: 0.4, 1e-07, nan, inf (std::to_string would print 0.400000). */
+    /**
+     * @brief @p v as a stream prints it, 6 significant digits: 0.4, 1e-07, 1.23457e+06, nan, inf (std::to_string
+     * would print 0.400000).
+     */
     inline std::string numberText(double v)
     {
         std::ostringstream out;

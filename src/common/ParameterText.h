@@ -12,8 +12,8 @@ namespace errt::detail
 {
     /**
      * @brief The value of parameter @p name written as @p text, surrounding blanks allowed: a switch as 0, 1, true
-     * or false; a whole number in decimal digits; a real number in C notation ("nan" and "inf" are read: the
-     * planner's own check rejects them with its message).
+     * or false; a whole number in decimal digits; a real number in C notation; numbers may carry one leading '+'
+     * ("nan" and "inf" are read: the planner's own check rejects them with its message).
      * @throws std::invalid_argument naming the parameter for anything else, so that OMPL's setParam() returns false
      * and warns. (OMPL's own conversion reads "1e9" and "1.5" as the whole number 1, wraps "4294967297" to 1, takes
      * any text as a switch that is on and lets "abc" escape as an exception.)
@@ -35,8 +35,10 @@ namespace errt::detail
         else
         {
             static_assert(std::is_arithmetic_v<T>, "parseParameter reads switches and numbers");
+            // One leading '+' is allowed, as C's strtod and std::stod allow it (std::from_chars does not).
+            const std::size_t skip = t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+' ? 1 : 0;
             T value{};
-            const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+            const auto [end, ec] = std::from_chars(t.data() + skip, t.data() + t.size(), value);
             if (t.empty() || ec == std::errc::invalid_argument || end != t.data() + t.size())
                 throw std::invalid_argument("parameter '" + name + "': '" + text + "' is not " +
                                             (std::is_integral_v<T> ? "a whole number" : "a number"));

@@ -1,5 +1,7 @@
 #include <errt/map/OctoMapValidityChecker.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 
 #include <ompl/base/SpaceInformation.h>
@@ -9,13 +11,14 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
+using errt::detail::numberText;
+
 errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                      std::shared_ptr<const octomap::OcTree> tree, double robotRadius)
     : ompl::base::StateValidityChecker(si), position_(*si->getStateSpace())
 {
     if (!(robotRadius > 0.0) || !std::isfinite(robotRadius))
-        throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " +
-                        std::to_string(robotRadius));
+        throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " + numberText(robotRadius));
     PlanningMap::Options options;
     options.robotRadius = robotRadius;
     map_ = std::make_shared<const PlanningMap>(std::move(tree), spaceBounds(), options);
@@ -71,7 +74,7 @@ void errt::OctoMapValidityChecker::setResolution(double resolution)
 void errt::OctoMapValidityChecker::setRobotRadius(double radius)
 {
     if (!(radius > 0.0) || !std::isfinite(radius))
-        throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " + std::to_string(radius));
+        throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " + numberText(radius));
     PlanningMap::Options o{map_->resolution(), radius, map_->unknownIsObstacle()};
     rebuild(o);
 }

@@ -1,5 +1,7 @@
 #include <errt/map/PlanningMap.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
 
 #include <octomap/OcTree.h>
@@ -9,6 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+using errt::detail::numberText;
 
 namespace
 {
@@ -211,12 +215,11 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
         throw Exception(s.str());
     }
     if (!std::isfinite(options.robotRadius) || options.robotRadius < 0.0)
-        throw Exception("PlanningMap: robot radius must be finite and >= 0, got " +
-                        std::to_string(options.robotRadius));
+        throw Exception("PlanningMap: robot radius must be finite and >= 0, got " + numberText(options.robotRadius));
     const double treeRes = tree_->getResolution();
     if (!std::isfinite(options.resolution) || options.resolution < 0.0)
         throw Exception("PlanningMap: grid resolution must be finite and >= 0 (0 = the octree's), got " +
-                        std::to_string(options.resolution));
+                        numberText(options.resolution));
     resolution_ = options.resolution == 0.0 ? treeRes : options.resolution;
     poolFactor_ = poolFactor(resolution_, treeRes);
     if (poolFactor_ == 0)

@@ -74,7 +74,8 @@ TEST(ERRTParameters, WholeNumbersAndSwitchesAreReadStrictly)
     errt::ERRT planner(space3());
     errt::test::OmplLogCapture capture;
     for (const std::string name : {"iter", "iterations", "n_goal", "n_p", "seed"})
-        for (const std::string bad : {"1e9", "1.5", "1 2", "4294967297", "18446744073709551617", "-1", "+3", "", "x"})
+        for (const std::string bad :
+             {"1e9", "1.5", "1 2", "4294967297", "18446744073709551617", "-1", "+-3", "++3", "+", "", "x"})
         {
             const std::string before = planner.params()[name].getValue();
             EXPECT_FALSE(planner.params().setParam(name, bad)) << name << " = '" << bad << "'";
@@ -85,6 +86,12 @@ TEST(ERRTParameters, WholeNumbersAndSwitchesAreReadStrictly)
     EXPECT_EQ(planner.getExplorationParameters().iter, 1500u);
     EXPECT_TRUE(planner.params().setParam("iter", " 2000 "));
     EXPECT_EQ(planner.getExplorationParameters().iter, 2000u);
+    EXPECT_TRUE(planner.params().setParam("iter", "+2500"));  // a leading '+', as std::stod reads it
+    EXPECT_EQ(planner.getExplorationParameters().iter, 2500u);
+    EXPECT_TRUE(planner.params().setParam("r_s", "+7.5"));
+    EXPECT_EQ(planner.getExplorationParameters().rS, 7.5);
+    EXPECT_TRUE(planner.params().setParam("Q_u", "+1 2 +3"));
+    EXPECT_EQ(planner.getExplorationParameters().qU, Eigen::Vector3d(1, 2, 3));
     for (const std::string name : {"pruning", "local_box"})
     {
         for (const std::string bad : {"off", "on", "abc", "-1", "2", "yes", ""})
