@@ -534,7 +534,9 @@ errt::World errt::MeshImporter::fromTriangles(const std::vector<Triangle> &trian
         }
         const Vec3 mid = 0.5 * (cmin + cmax);
         std::sort(members.begin(), members.end());
-        const int reach = static_cast<int>(std::ceil(options.startClearance / res + 0.5 - 1e-9)) - 1;
+        // (No offset needs to reach further than the grid: the clearance is clamped to it before the conversion.)
+        const double wanted = std::ceil(options.startClearance / res + 0.5 - 1e-9) - 1.0;
+        const int reach = static_cast<int>(std::min(wanted, static_cast<double>(dims.maxCoeff())));
         std::vector<std::uint8_t> crowded;
         if (reach > 0)
         {

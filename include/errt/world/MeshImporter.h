@@ -39,18 +39,18 @@ namespace errt
              * error when the mesh encloses no region.
              */
             std::optional<Eigen::Vector3d> start;
-            /**
-             * @brief With no start given: the least distance (metres, along each axis) from the default start's
-             * voxel centre to any voxel outside the free space (finite, >= 0). 0.5 m fits the missions' 0.4 m
-             * robot and the planner's 0.1 m margin; when no voxel of the region has it, the nearest is taken.
-             */
-            double startClearance{0.5};
             /** @brief Voxels added around the mesh's bounding box on every side (0-16). */
             int padding{1};
             /** @brief Factor applied to the file's coordinates to get metres (> 0, finite), e.g. 0.001 for mm. */
             double scale{1.0};
             /** @brief Largest grid (voxels) the import may allocate; a larger one is an error. */
             std::uint64_t maxVoxels{200'000'000};
+            /**
+             * @brief With no start given: the least distance (metres, along each axis) from the default start's
+             * voxel centre to any voxel outside the free space (finite, >= 0). 0.5 m fits the missions' 0.4 m
+             * robot and the planner's 0.1 m margin; when no voxel of the region has it, the nearest is taken.
+             */
+            double startClearance{0.5};
         };
 
         /** @brief What an import read and produced. */
