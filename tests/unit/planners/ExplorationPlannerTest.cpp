@@ -430,6 +430,33 @@ TEST(ExplorationProblem, SameSeedSamePlan)
     EXPECT_NE(a.goals, c.goals);  // the seed matters
 }
 
+TEST(ExplorationProblem, NbvpHistoryIsExplicitAndResettable)
+{
+    // An NBVP call seeds its tree with the rest of the previous NBVP call's best branch (the receding horizon):
+    // the same NBVP call on the same object plans from that history, resetHistory() makes it plan as a fresh
+    // object does, and ERRT calls in between neither use nor change it.
+    const Cave cave(2);
+    const auto x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto nbvp = testParameters(5);
+    nbvp.planner = errt::ExplorationProblem::Planner::NBVP;
+    errt::ExplorationProblem fresh;
+    const auto reference = fresh.solve(cave.known, cave.world->bounds(), x0, nbvp);
+    ASSERT_EQ(reference.outcome, errt::ExplorationProblem::Outcome::Selected) << reference.message;
+
+    errt::ExplorationProblem problem;
+    EXPECT_TRUE(problem.getHistory().empty());
+    const auto first = problem.solve(cave.known, cave.world->bounds(), x0, nbvp);
+    EXPECT_EQ(first.path, reference.path);
+    const auto history = problem.getHistory();
+    ASSERT_FALSE(history.empty());
+    problem.solve(cave.known, cave.world->bounds(), x0, testParameters(5));  // ERRT
+    EXPECT_EQ(problem.getHistory(), history);
+    problem.resetHistory();
+    EXPECT_TRUE(problem.getHistory().empty());
+    const auto again = problem.solve(cave.known, cave.world->bounds(), x0, nbvp);
+    EXPECT_EQ(again.path, reference.path);
+}
+
 TEST(ExplorationProblem, FullyKnownMapIsExplorationComplete)
 {
     const Cave cave(1);

@@ -50,10 +50,13 @@ namespace errt
      * Determinism: every random choice of a call flows from its seed and none from process-wide state: the space's
      * state samplers are seeded with it, the planners through setLocalSeed() (ERRT, SeededRRTstar) or their own seed
      * (NBVPlanner), the goals through GoalGenerator's seed. So the same inputs and seed give a bit-identical plan,
-     * also while other threads plan with other ExplorationProblem objects. The problem's objective is an
-     * errt::ExplorationObjective with the same weights (the tree runs on K_d times the length; the reported solution
-     * carries the evaluator's total, which equals the objective's path-level total). With Planner::RRTstar, OMPL's
-     * stock RRTstar grows a tree for the same iterations on the same space, checker and MultiGoalRegion; its one
+     * also while other threads plan with other ExplorationProblem objects. One exception, by design: with
+     * Planner::NBVP a call seeds its tree with the rest of the previous NBVP call's best branch (the receding
+     * horizon of the NBV planner), so an NBVP call depends on the NBVP calls before it on the same object; calls
+     * with the other planners neither use nor change that history; resetHistory() forgets it. The problem's objective
+     * is an errt::ExplorationObjective with the same weights (the tree runs on K_d times the length; the reported
+     * solution carries the evaluator's total, which equals the objective's path-level total). With Planner::RRTstar,
+     * OMPL's stock RRTstar grows a tree for the same iterations on the same space, checker and MultiGoalRegion; its one
      * solution path (interpolated at the same spacing) is the only reached candidate and is evaluated the same way.
      *
      * The NMPC solver is kept between calls (one Ipopt application); not thread-safe.
@@ -163,6 +166,15 @@ namespace errt
          */
         Setup buildSetup(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
                          const Eigen::VectorXd &state, const Parameters &parameters);
+
+        /**
+         * @brief Forget the rest of the last NBVP best branch, so that the next Planner::NBVP call plans as on a fresh
+         * object (a new mission, or a call that must not depend on earlier ones).
+         */
+        void resetHistory() { nbvRemainder_.clear(); }
+
+        /** @brief The NBVP history: the rest of the last NBVP call's best branch (empty when none). */
+        const std::vector<Eigen::Vector3d> &getHistory() const { return nbvRemainder_; }
 
         /** @brief The UAV's measured state [p, v, roll, pitch]. */
         static Eigen::VectorXd uavState(const Eigen::Vector3d &position,
