@@ -179,7 +179,8 @@ void errt::cli::registerPlanCommand(CLI::App &app)
     cmd->add_option("--map", args->map, "Known map: OctoMap .bt or .ot (absent voxels are unknown)")->required();
     cmd->add_option("--start", args->start, "Robot position X Y Z (at rest)")->expected(3)->required();
     cmd->add_option("--bounds", args->bounds, "XMIN YMIN ZMIN XMAX YMAX ZMAX (default: the map's extent)")->expected(6);
-    args->plannerOptions.add(*cmd, "iter: tree iterations", "Random seed (>= 1)");
+    args->plannerOptions.add(*cmd, "iter: tree iterations of errt, rrtstar and frontier (nbvp has its own budget)",
+                             "Random seed (>= 1)");
     args->plannerOption =
         cmd->add_option("--planner", args->planner,
                         "errt, rrtstar (OMPL's RRT* toward the same goals), nbvp (next-best view: its first edge) or "
