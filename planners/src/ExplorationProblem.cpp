@@ -435,6 +435,9 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         else
         {
             result.outcome = Outcome::NoCandidate;
+            // As ERRT reports it: a tree path that reached a goal but was excluded is not a solution.
+            if (result.status == ob::PlannerStatus::EXACT_SOLUTION)
+                result.status = ob::PlannerStatus::TIMEOUT;
             result.message = "no candidate: none of " + std::to_string(goals.goals.size()) +
                              " goals was reached with a path that sees unknown space and has a converged NMPC solve";
         }

@@ -141,6 +141,7 @@ errt::FrontierSelector::Result errt::FrontierSelector::plan(const ob::SpaceInfor
     if (result.ranking.empty())
     {
         result.status = Status::NoGoal;
+        result.plannerStatus = ob::PlannerStatus::INVALID_GOAL;
         result.message = "no goal sees unknown space (" + std::to_string(goals.size()) + " given)";
         return result;
     }
@@ -152,6 +153,7 @@ errt::FrontierSelector::Result errt::FrontierSelector::plan(const ob::SpaceInfor
         if (ptc)
         {
             result.status = Status::Interrupted;
+            result.plannerStatus = ob::PlannerStatus::TIMEOUT;
             break;
         }
         ++result.tries;

@@ -464,7 +464,8 @@ TEST(ExplorationProblem, FullyKnownMapIsExplorationComplete)
     const auto r = problem.solve(cave.world->tree(), cave.world->bounds(),
                                  errt::ExplorationProblem::uavState(cave.start), testParameters(1));
     EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::ExplorationComplete) << r.message;
-    EXPECT_EQ(r.goalStatus, errt::GoalGenerator::Status::NoGoalExists);
+    ASSERT_TRUE(r.goalStatus);
+    EXPECT_EQ(*r.goalStatus, errt::GoalGenerator::Status::NoGoalExists);
     EXPECT_EQ(r.selected, -1);
     EXPECT_TRUE(r.candidates.empty());
 }
@@ -488,6 +489,7 @@ TEST(ExplorationProblem, StartInRockOrUnknownIsInvalidStart)
     EXPECT_EQ(r.outcome, errt::ExplorationProblem::Outcome::InvalidStart);
     EXPECT_EQ(r.status, ob::PlannerStatus::INVALID_START);
     EXPECT_NE(r.message.find("occupied"), std::string::npos) << r.message;
+    EXPECT_FALSE(r.goalStatus);  // goal generation did not run: not "no goal exists"
 
     const Eigen::Vector3d outside = bounds.max + Eigen::Vector3d::Constant(1.0);
     const auto o = problem.solve(cave.known, bounds, errt::ExplorationProblem::uavState(outside), testParameters(1));
@@ -569,6 +571,33 @@ TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
     EXPECT_GT(e.gain, 0u);
     EXPECT_TRUE(std::isfinite(e.actuation));
     EXPECT_DOUBLE_EQ(e.total, e.lowerBound + p.kA * e.actuation);
+}
+
+TEST(ExplorationProblem, AnExcludedRRTstarPathIsNoCandidateAndNoExactSolution)
+{
+    // A 30 x 8 x 3 m corridor known free up to x = 20 m, unknown beyond; a 3 m lidar and 10 m goal balls, so that
+    // RRT*'s path ends in a goal's ball where it sees nothing new (nu = 0): no candidate, and (as ERRT reports it)
+    // not EXACT_SOLUTION, which RRT*'s own status said.
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {30, 1, 3}, true);
+    errt::test::fillBox(*tree, {0, 7, 0}, {30, 8, 3}, true);
+    errt::test::fillBox(*tree, {0, 1, 0}, {20, 7, 3}, false);
+    errt::Bounds bounds;
+    bounds.min = Eigen::Vector3d(0, 0, 0);
+    bounds.max = Eigen::Vector3d(30, 8, 3);
+    auto p = testParameters(1);
+    p.nGoal = 10;
+    p.iter = 500;
+    p.nP = 15;
+    p.rS = 3.0;
+    p.goalRadius = 10.0;
+    p.planner = errt::ExplorationProblem::Planner::RRTstar;
+    errt::ExplorationProblem problem;
+    const auto r = problem.solve(tree, bounds, errt::ExplorationProblem::uavState({2.5, 4.5, 1.5}), p);
+    ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate) << r.message;
+    EXPECT_NE(r.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(r.status, ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_TRUE(r.path.empty());
 }
 
 TEST(ExplorationProblem, RRTstarBaselinePathsAreInterpolatedAsERRTsAndRepeatable)

@@ -201,10 +201,12 @@ TEST(FrontierSelector, StatusesAndMisuse)
     const Vector3d robot(8.0, 1.0, 1.0);
     EXPECT_EQ(selector.plan(s.si, robot, {}).status, errt::FrontierSelector::Status::NoGoal);
     EXPECT_EQ(selector.plan(s.si, robot, {kMiddleGoal}).status, errt::FrontierSelector::Status::NoGoal);
+    EXPECT_EQ(selector.plan(s.si, robot, {kMiddleGoal}).plannerStatus, ob::PlannerStatus::INVALID_GOAL);
     EXPECT_EQ(selector.plan(s.si, Vector3d(8.0, 1.0, 1.9), {kLeftGoal}).status,
               errt::FrontierSelector::Status::InvalidStart);
     const auto stopped = selector.plan(s.si, robot, {kLeftGoal}, ob::plannerAlwaysTerminatingCondition());
     EXPECT_EQ(stopped.status, errt::FrontierSelector::Status::Interrupted);
+    EXPECT_EQ(stopped.plannerStatus, ob::PlannerStatus::TIMEOUT);  // was UNKNOWN: ERRT, RRT* and NBVP say TIMEOUT
     EXPECT_EQ(stopped.tries, 0u);
 
     EXPECT_THROW(errt::FrontierSelector(nullptr), errt::Exception);

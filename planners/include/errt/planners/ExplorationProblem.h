@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,7 +102,9 @@ namespace errt
         {
             Outcome outcome{Outcome::NoCandidate};  ///< see Outcome
             ompl::base::PlannerStatus status;       ///< the planner's status (INVALID_START, ...)
-            GoalGenerator::Status goalStatus{GoalGenerator::Status::NoGoalExists};  ///< goal generation's status
+            /// goal generation's status; empty when it did not run (an invalid start), so that it never reads as
+            /// "no goal exists" (exploration complete) for a call that generated no goals
+            std::optional<GoalGenerator::Status> goalStatus;
             bool goalFallback{false};            ///< local_box: the box yielded no goal, the whole map was sampled
             std::vector<Eigen::Vector3d> goals;  ///< the goals, in MultiGoalRegion order
             std::vector<Candidate> candidates;   ///< one per goal (paths hold their space information)

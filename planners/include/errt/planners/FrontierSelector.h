@@ -94,7 +94,9 @@ namespace errt
         struct Result
         {
             Status status{Status::NoGoal};            ///< see Status
-            ompl::base::PlannerStatus plannerStatus;  ///< RRT*'s status on the last try (UNKNOWN if none ran)
+            /// RRT*'s status on the last try; when none ran: INVALID_START, INVALID_GOAL (no goal sees unknown
+            /// space), TIMEOUT (the termination condition fired first) or UNKNOWN (no ranked goal was valid)
+            ompl::base::PlannerStatus plannerStatus;
             std::vector<Scored> ranking;              ///< rank()'s order
             std::size_t tries{0};                     ///< goals attempted (invalid goals included)
             int chosen{-1};                           ///< index into ranking of the goal reached, or -1
