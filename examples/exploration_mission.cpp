@@ -13,6 +13,7 @@ int main()
 
     errt::MissionOptions options;  // Table I planner parameters, goals sampled near the vehicle first
     options.timeLimit = 60.0;
+    options.planningCharge = 0.5;  // each planning call costs 0.5 s of mission time, however fast this machine is
     options.seed = 3;
     errt::ExplorationMission mission(world, options);
 

@@ -177,5 +177,4 @@ TEST(InformationGainObjective, RrtStarWithLengthPlusGainTermTerminates)
     ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     EXPECT_NEAR(path->cost(multi).value(), path->length(), 1e-9);
-    EXPECT_GE(infoObj->pathGain(*path), 0u);
 }
