@@ -439,12 +439,21 @@ void errt::ERRT::extractCandidates(const MultiGoalRegion &goals, const ob::Plann
         si_->copyState(probe.state, goals.getGoal(i));
         inside.clear();
         nn_->nearestR(&probe, goals.getGoalRadius(i), inside);
-        const Motion *best = nullptr;
-        for (const Motion *m : inside)
-            if (best == nullptr || opt_->isCostBetterThan(m->cost, best->cost))
-                best = m;
-        if (best == nullptr)
+        if (inside.empty())
             continue;
+        // The lowest-cost vertex in the ball from which the goal itself is a collision-free straight motion away,
+        // else the lowest-cost vertex: with a large ball the lowest-cost one is often near the start and cannot
+        // see the goal, and its improved path would stop short of it.
+        std::stable_sort(inside.begin(), inside.end(),
+                         [&](const Motion *a, const Motion *b) { return opt_->isCostBetterThan(a->cost, b->cost); });
+        const Motion *best = inside.front();
+        if (si_->isValid(probe.state))
+            for (const Motion *m : inside)
+                if (si_->checkMotion(m->state, probe.state))
+                {
+                    best = m;
+                    break;
+                }
         reached.push_back(i);
         c.reached = true;
         c.treeCost = best->cost.value();

@@ -499,6 +499,31 @@ TEST(ERRTMultiGoal, TerminationAfterTheTreeStopsTheImprovementBetweenCandidates)
     EXPECT_NE(improved, 0);
 }
 
+TEST(ERRTMultiGoal, ALargeGoalBallStillGivesPathsToTheGoals)
+{
+    // 6 m goal balls on the 16 x 16 m map: the lowest-cost vertex of a ball is often near the start and cannot see
+    // its goal (behind the wall or the pillar), so its improved path stopped short of the goal. The extraction now
+    // takes the lowest-cost vertex of the ball that sees the goal.
+    ompl::RNG::setSeed(12);
+    Map map;
+    const std::array<std::array<double, 2>, 7> xy{{{4, 13}, {12, 2}, {14, 14}, {2, 14}, {12, 8}, {5, 5}, {14, 11}}};
+    for (const auto &g : xy)
+        map.goals->addGoal(map.point(g[0], g[1], 1.5).get(), 6.0);
+    auto planner = makePlanner(map, 1500);
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    std::size_t reached = 0;
+    for (const auto &c : planner->getCandidates())
+    {
+        if (!c.reached)
+            continue;
+        ++reached;
+        EXPECT_TRUE(c.goalConnected) << "goal " << c.goal;
+        ASSERT_TRUE(c.path);
+        EXPECT_LT(map.si->distance(c.path->getStates().back(), map.goals->getGoal(c.goal)), 1e-9) << "goal " << c.goal;
+    }
+    EXPECT_EQ(reached, xy.size());
+}
+
 TEST(ERRTMultiGoal, DefaultEvaluationReportsTheObjectivesOwnCost)
 {
     // A user objective that is not an ExplorationObjective: twice the path length, satisfied below 6. The

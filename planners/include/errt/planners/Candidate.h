@@ -15,9 +15,12 @@ namespace errt
         std::size_t goal{0};
         /** @brief Whether a tree vertex lies inside the goal's ball; when false the paths are null. */
         bool reached{false};
-        /** @brief Cost (planner objective) of the lowest-cost tree vertex inside the goal's ball. */
+        /**
+         * @brief Cost (planner objective) of the goal's tree vertex: the lowest-cost vertex inside the goal's ball
+         * with a valid straight motion to the goal, else the lowest-cost vertex inside the ball.
+         */
         double treeCost{std::numeric_limits<double>::infinity()};
-        /** @brief The tree path, root ... lowest-cost vertex inside the goal's ball. */
+        /** @brief The tree path, root ... the goal's tree vertex (see treeCost). */
         std::shared_ptr<ompl::geometric::PathGeometric> treePath;
         /** @brief Whether the improvement joined the goal centre itself (otherwise the path ends at the vertex). */
         bool goalConnected{false};
