@@ -4,7 +4,7 @@
 #   ./dev.sh run [ARGS] install what is missing, build, run the main job: `errt explore` on the built-in cave
 #                       (extra ARGS go to `errt explore` and replace the defaults, e.g. --seed 2)
 #   ./dev.sh test       install what is missing, build, run all tests and the installed-package consumer
-#   ./dev.sh results    regenerate the figures and tables of docs/results.md (about 10 minutes)
+#   ./dev.sh results    regenerate the main tables and the figures of docs/results.md (about 10 minutes)
 #   ./dev.sh sanitize   build with ASan + UBSan in build-sanitize/ and run the unit tests
 #   ./dev.sh fuzz [S]   install clang if missing, build the libFuzzer targets in build-fuzz/, run each S s (30)
 #   ./dev.sh deps       only install the Debian packages the project needs

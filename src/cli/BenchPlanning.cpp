@@ -507,7 +507,9 @@ void errt::cli::registerBenchPlanningCommand(CLI::App &bench)
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--out", args->out, "Output directory (the .log files and planning.db)")->capture_default_str();
-    cmd->add_option("--index", args->index, "Snapshot index (default: the shipped benchmarks/data/snapshots.yaml)");
+    cmd->add_option("--index", args->index,
+                    "Snapshot index (default: the shipped benchmarks/data/snapshots.yaml, or "
+                    "share/errt/snapshots/snapshots.yaml when installed)");
     args->plannerOptions.add(*cmd, "iter: tree iterations of ERRT and RRT*",
                              "Seed of the goals and of the planners' RNGs (>= 1)");
     cmd->add_flag("--no-database", args->noDatabase, "Do not run ompl_benchmark_statistics");

@@ -239,7 +239,9 @@ void errt::cli::registerWorldCommand(CLI::App &app)
     importCmd->add_option("--padding", importArgs->padding, "Voxels added around the mesh's bounding box")
         ->transform(anyInt)
         ->capture_default_str();
-    importCmd->add_option("--max-voxels", importArgs->maxVoxels, "Largest grid the import may allocate")
+    importCmd
+        ->add_option("--max-voxels", importArgs->maxVoxels,
+                     "Largest grid the import may allocate (a world holds at most 2^26 voxels in any case)")
         ->transform(errt::cli::integerIn(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     importCmd->add_option("--out", importArgs->out, "Output file: .bt (OctoMap binary, opens in octovis) or .ot")

@@ -156,7 +156,8 @@ namespace errt
          *
          * Occupied voxels always block; unknown voxels block when @p unknownBlocks. The voxel containing
          * @p from never blocks; the voxel containing @p to blocks only when @p endVoxelBlocks. Where the
-         * segment passes exactly through a voxel edge or corner, the voxels sharing it are visited too.
+         * segment passes exactly through a voxel edge or corner (crossings less than 1e-9 of the segment apart, not
+         * past its end, count as one), the voxels sharing it are visited too.
          */
         RayHit castRay(const Eigen::Vector3d &from, const Eigen::Vector3d &to, bool unknownBlocks = true,
                        bool endVoxelBlocks = false) const;

@@ -50,8 +50,8 @@ namespace errt
         static CaveOptions largeBenchmark(std::uint64_t seed = 1);
 
         /**
-         * @brief True when the options are consistent; otherwise false with a message naming the option and
-         * the bound it breaks in @p error (if not null).
+         * @brief True when the options are consistent and the cave fits a World (at most World::kMaxVoxels voxels);
+         * otherwise false with a message naming the option and the bound it breaks in @p error (if not null).
          */
         bool isValid(std::string *error = nullptr) const;
         /** @brief Throw errt::Exception with isValid()'s message unless the options are valid. */

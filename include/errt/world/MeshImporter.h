@@ -43,7 +43,10 @@ namespace errt
             int padding{1};
             /** @brief Factor applied to the file's coordinates to get metres (> 0, finite), e.g. 0.001 for mm. */
             double scale{1.0};
-            /** @brief Largest grid (voxels) the import may allocate; a larger one is an error. */
+            /**
+             * @brief Largest grid (voxels) the import may allocate; a larger one is an error. A grid larger than
+             * World::kMaxVoxels (2^26) is an error as well, so values above it change nothing.
+             */
             std::uint64_t maxVoxels{200'000'000};
             /**
              * @brief With no start given: the least distance (metres, along each axis) from the default start's
@@ -85,8 +88,8 @@ namespace errt
          * its description names the file, the resolution and the triangle counts.
          * @throws errt::Exception naming the file and the problem: missing or unreadable file, a format assimp
          * cannot read (with assimp's message), no triangles, only degenerate triangles, invalid options, a
-         * start that is not finite, lies outside the padded box or in a surface voxel, or a grid larger than
-         * Options::maxVoxels.
+         * start that is not finite, lies outside the padded box or in a surface voxel, a startClearance that is not
+         * finite and >= 0, or a grid larger than Options::maxVoxels or World::kMaxVoxels.
          */
         static World import(const std::string &path, const Options &options, Report *report = nullptr);
 

@@ -29,8 +29,9 @@ namespace errt
         /** @brief Length of @c path (sum of state distances). */
         double length{std::numeric_limits<double>::infinity()};
         /**
-         * @brief Path-level cost from the candidate evaluator, the least selected (default without an
-         * ExplorationObjective: the path's cost under the problem's objective, as the objective ranks it).
+         * @brief Path-level cost from the candidate evaluator, the least selected; the default evaluation without an
+         * ExplorationObjective sets the path's cost under the problem's objective and selects the one the objective
+         * prefers (ompl::base::OptimizationObjective::isCostBetterThan).
          */
         double cost{std::numeric_limits<double>::infinity()};
         /** @brief Information gain nu of @c path when the evaluation computed it, else NaN. */

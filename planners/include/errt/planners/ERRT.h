@@ -20,9 +20,11 @@ namespace errt
      * @anchor gERRT
      * @par Short description
      * Exploration-RRT: one RRT* tree grown toward many candidate goals (an errt::MultiGoalRegion); after a fixed
-     * number of iterations the lowest-cost tree path to every reached goal is extracted, improved (goal joined
+     * number of iterations a tree path to every reached goal is extracted (to the lowest-cost vertex in its ball
+     * with a valid straight motion to the goal, else the lowest-cost one), improved (goal joined
      * to the first collision-free vertex from the root, redundant vertices removed, interpolated at a fixed
-     * spacing) and evaluated by a path-level candidate evaluator; the least-cost candidate is the solution.
+     * spacing) and evaluated by a path-level candidate evaluator; the least-cost candidate is the solution (for
+     * the default evaluation with an objective other than an ExplorationObjective: the one the objective prefers).
      * With any other goal it behaves exactly as RRT* (bounded by the `iter` parameter as well).
      *
      * Parameters: every member of errt::ExplorationParameters (the paper's Table I and the practical ones) is a

@@ -93,16 +93,16 @@ namespace errt
         /** @brief The result of plan(). */
         struct Result
         {
-            Status status{Status::NoGoal};            ///< see Status
-            /// RRT*'s status on the last try; when none ran: INVALID_START, INVALID_GOAL (no goal sees unknown
-            /// space), TIMEOUT (the termination condition fired first) or UNKNOWN (no ranked goal was valid)
+            Status status{Status::NoGoal};  ///< see Status
+            /// RRT*'s status on the last try; INVALID_START, INVALID_GOAL (no goal sees unknown space), TIMEOUT (the
+            /// termination condition fired before the next try) or UNKNOWN (no ranked goal was valid) otherwise
             ompl::base::PlannerStatus plannerStatus;
-            std::vector<Scored> ranking;              ///< rank()'s order
-            std::size_t tries{0};                     ///< goals attempted (invalid goals included)
-            int chosen{-1};                           ///< index into ranking of the goal reached, or -1
-            std::vector<Eigen::Vector3d> path;        ///< robot -> goal, interpolated (empty unless Reached)
-            double length{0.0};                       ///< length of path [m]
-            std::string message;                      ///< one line on the outcome
+            std::vector<Scored> ranking;        ///< rank()'s order
+            std::size_t tries{0};               ///< goals attempted (invalid goals included)
+            int chosen{-1};                     ///< index into ranking of the goal reached, or -1
+            std::vector<Eigen::Vector3d> path;  ///< robot -> goal, interpolated (empty unless Reached)
+            double length{0.0};                 ///< length of path [m]
+            std::string message;                ///< one line on the outcome
         };
 
         /**
