@@ -549,7 +549,9 @@ TEST(ERRTMultiGoal, DefaultEvaluationReportsTheObjectivesOwnCost)
         EXPECT_NEAR(c.cost, 2.0 * c.length, 1e-9 * c.length) << c.goal;
         EXPECT_LE(cands[static_cast<std::size_t>(selected)].cost, c.cost) << c.goal;
     }
-    const ob::PlannerSolution &solution = map.pdef->getSolutions().front();
+    const std::vector<ob::PlannerSolution> solutions = map.pdef->getSolutions();  // a copy: keep it alive
+    ASSERT_FALSE(solutions.empty());
+    const ob::PlannerSolution &solution = solutions.front();
     EXPECT_NEAR(solution.cost_.value(), 2.0 * cands[static_cast<std::size_t>(selected)].length, 1e-9);
     EXPECT_EQ(solution.optimized_, solution.cost_.value() <= 6.0);
     // The shortest of these paths, to (5, 5), is 4.2 m long: its length is below the threshold, its cost is not.
