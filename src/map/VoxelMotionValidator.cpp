@@ -6,7 +6,8 @@
 #include <ompl/base/SpaceInformation.h>
 
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si)
-    : ompl::base::MotionValidator(si), position_(*si->getStateSpace()),
+    : ompl::base::MotionValidator(si),
+      position_(*si->getStateSpace()),
       checker_(std::dynamic_pointer_cast<const OctoMapValidityChecker>(si->getStateValidityChecker()))
 {
     if (!checker_)
