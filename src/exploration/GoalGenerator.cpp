@@ -1,6 +1,7 @@
 #include <errt/exploration/GoalGenerator.h>
 
 #include <errt/Exception.h>
+#include <errt/map/GridIndex.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +38,8 @@ namespace
         for (int i = 0; i < 3; ++i)
         {
             // voxel v meets the region when origin + v res < max and origin + (v + 1) res > min
-            a[i] = std::max(0, static_cast<int>(std::floor((region.min[i] - m.origin()[i]) * inv)));
-            b[i] = std::min(m.dims()[i] - 1, static_cast<int>(std::ceil((region.max[i] - m.origin()[i]) * inv)) - 1);
+            a[i] = std::max(0, errt::gridFloor((region.min[i] - m.origin()[i]) * inv));
+            b[i] = std::min(m.dims()[i] - 1, errt::gridCeil((region.max[i] - m.origin()[i]) * inv) - 1);
             if (a[i] > b[i])
                 return out;
         }

@@ -262,6 +262,7 @@ errt::PlanningMap::PlanningMap(std::shared_ptr<const octomap::OcTree> tree, cons
 
     // Offsets of the cells whose box is closer than the robot radius to some point of the centre cell.
     const int w = static_cast<int>(std::ceil(robotRadius_ * inverseResolution_));
+    neighbourReach_ = w;
     for (int z = -w; z <= w; ++z)
         for (int y = -w; y <= w; ++y)
             for (int x = -w; x <= w; ++x)
@@ -525,6 +526,8 @@ bool errt::PlanningMap::isSphereFree(const Eigen::Vector3d &p) const
     }
     else if (unknownIsObstacle_)
         return false;
+    else if (!isNearGrid(c, neighbourReach_ + 1))
+        return true;  // no voxel of the grid is within the radius
     return !sphereHitsNeighbours(p, c);
 }
 
@@ -546,15 +549,14 @@ bool errt::PlanningMap::segmentHitsNeighbours(const Eigen::Vector3d &a, const Ei
 }
 
 template <typename Visit>
-bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const
+bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, const Eigen::Vector3i &v0,
+                                 const Eigen::Vector3i &v1, Visit &&visit) const
 {
     // Amanatides-Woo traversal in grid units, on scalars (the hot loop keeps everything in registers).
     // visit(x, y, z, inside, linearIndex): `inside` says whether the voxel is in the grid (the index is
     // meaningful only then).
-    int x = static_cast<int>(std::floor(u0.x())), y = static_cast<int>(std::floor(u0.y())),
-        z = static_cast<int>(std::floor(u0.z()));
-    const int lx = static_cast<int>(std::floor(u1.x())), ly = static_cast<int>(std::floor(u1.y())),
-              lz = static_cast<int>(std::floor(u1.z()));
+    int x = v0.x(), y = v0.y(), z = v0.z();
+    const int lx = v1.x(), ly = v1.y(), lz = v1.z();
     const int nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
     const long long sy = nx, sz = static_cast<long long>(nx) * ny;
     auto inside = [&](int vx, int vy, int vz) {
@@ -601,6 +603,8 @@ bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3
     const long long ix = stx, iy = sty * sy, iz = stz * sz;
     long long idx = allInside ? static_cast<long long>(linear(x, y, z)) : 0;
     // Steps needed without ties: the traversal ends after at most this many voxels.
+    // (The callers keep the ends within 2^28 voxels of the grid, whose sides sum to at most 2^28 + 2: at most 7 *
+    // 2^28.)
     int remaining = std::abs(lx - x) + std::abs(ly - y) + std::abs(lz - z);
     // Crossings closer than kTieTolerance (a fraction of the segment) count as one edge or corner crossing: the
     // crossing times are sums of rounded steps, so an exact tie could come out a few ulp apart (0.5 / 7 + 3 / 7 =
@@ -665,28 +669,85 @@ bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3
     return false;
 }
 
+bool errt::PlanningMap::clipToGrid(Eigen::Vector3d &u0, Eigen::Vector3d &u1, double margin, bool &startMoved,
+                                   bool &endMoved) const
+{
+    startMoved = endMoved = false;
+    const Eigen::Vector3d d = u1 - u0;
+    double t0 = 0.0, t1 = 1.0;
+    for (int i = 0; i < 3; ++i)
+    {
+        const double lo = -margin, hi = dims_[i] + margin;
+        if (d[i] == 0.0)
+        {
+            if (u0[i] < lo || u0[i] > hi)
+                return false;
+            continue;
+        }
+        double ta = (lo - u0[i]) / d[i], tb = (hi - u0[i]) / d[i];
+        if (ta > tb)
+            std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if (t0 > t1)
+            return false;
+    }
+    // Ends inside the box stay bit for bit as given.
+    const Eigen::Vector3d start = u0;
+    startMoved = t0 > 0.0;
+    endMoved = t1 < 1.0;
+    if (startMoved)
+        u0 = start + t0 * d;
+    if (endMoved)
+        u1 = start + t1 * d;
+    return true;
+}
+
 bool errt::PlanningMap::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
 {
     if (!a.allFinite() || !b.allFinite())
         return false;
+    const Eigen::Vector3d u0 = (a - origin_) * inverseResolution_, u1 = (b - origin_) * inverseResolution_;
+    const Eigen::Vector3i v0 = voxelOfGridUnits(u0), v1 = voxelOfGridUnits(u1);
+    if (unknownIsObstacle_)
+    {
+        // Everything outside the grid is unknown, so blocked: an end outside is a collision.
+        return isInside(v0) && isInside(v1) && !sweepHits(a, b, u0, u1, v0, v1);
+    }
+    // Only voxels within the robot's reach of the grid can meet a blocked box: the rest of the segment is free.
+    const int reach = neighbourReach_ + 1;
+    if (isNearGrid(v0, reach) && isNearGrid(v1, reach))
+        return !sweepHits(a, b, u0, u1, v0, v1);
+    if (!u0.allFinite() || !u1.allFinite() || !(u1 - u0).allFinite())
+        return false;
+    Eigen::Vector3d c0 = u0, c1 = u1;
+    bool startMoved = false, endMoved = false;
+    if (!clipToGrid(c0, c1, reach, startMoved, endMoved))
+        return true;
+    return !sweepHits(startMoved ? Eigen::Vector3d(origin_ + c0 * resolution_) : a,
+                      endMoved ? Eigen::Vector3d(origin_ + c1 * resolution_) : b, c0, c1, voxelOfGridUnits(c0),
+                      voxelOfGridUnits(c1));
+}
+
+bool errt::PlanningMap::sweepHits(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &u0,
+                                  const Eigen::Vector3d &u1, const Eigen::Vector3i &v0, const Eigen::Vector3i &v1) const
+{
     // Every point of the segment lies in a voxel visited by the traversal (ties visit the side voxels too).
     // A blocked box closer than the radius to the segment is closer than the radius to some visited voxel,
     // which is then not safe and has that box among its neighbours.
-    const bool hit = traverse((a - origin_) * inverseResolution_, (b - origin_) * inverseResolution_,
-                              [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
-                                  if (inside)
-                                  {
-                                      const std::uint8_t fl = flags_[idx];
-                                      if (fl & kSafe)
-                                          return false;
-                                      if (fl & kBlocked)
-                                          return true;
-                                  }
-                                  else if (unknownIsObstacle_)
-                                      return true;
-                                  return segmentHitsNeighbours(a, b, Eigen::Vector3i(cx, cy, cz));
-                              });
-    return !hit;
+    return traverse(u0, u1, v0, v1, [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
+        if (inside)
+        {
+            const std::uint8_t fl = flags_[idx];
+            if (fl & kSafe)
+                return false;
+            if (fl & kBlocked)
+                return true;
+        }
+        else if (unknownIsObstacle_)
+            return true;
+        return segmentHitsNeighbours(a, b, Eigen::Vector3i(cx, cy, cz));
+    });
 }
 
 double errt::PlanningMap::distanceToBlocked(const Eigen::Vector3d &p) const
@@ -746,16 +807,30 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
     RayHit hit;
     if (!from.allFinite() || !to.allFinite())
     {
-        hit.blocked = true;
+        hit.blocked = true;  // at no voxel: (-1, -1, -1), Unknown
         return hit;
     }
-    const Eigen::Vector3d u0 = (from - origin_) * inverseResolution_;
-    const Eigen::Vector3d u1 = (to - origin_) * inverseResolution_;
-    const Eigen::Vector3i first = u0.array().floor().cast<int>();
-    const Eigen::Vector3i last = u1.array().floor().cast<int>();
+    Eigen::Vector3d u0 = (from - origin_) * inverseResolution_, u1 = (to - origin_) * inverseResolution_;
+    const Eigen::Vector3i first = voxelOfGridUnits(u0);
+    Eigen::Vector3i last = voxelOfGridUnits(u1);
+    Eigen::Vector3i v0 = first, v1 = last;  // the voxels the traversal starts and ends in
+    if (!(isInside(first) && isInside(last)))
+    {
+        const ClippedRay c = clipRay(u0, u1, first, last, unknownBlocks);
+        if (c.outcome != ClippedRay::Traverse)
+        {
+            hit.blocked = c.outcome == ClippedRay::Blocked;
+            return hit;
+        }
+        u0 = c.u0;
+        u1 = c.u1;
+        v0 = c.v0;
+        v1 = c.v1;
+        last = c.last;
+    }
     const std::uint8_t unknown = static_cast<std::uint8_t>(VoxelState::Unknown);
     const std::uint8_t occupied = static_cast<std::uint8_t>(VoxelState::Occupied);
-    traverse(u0, u1, [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
+    traverse(u0, u1, v0, v1, [&](int cx, int cy, int cz, bool inside, std::size_t idx) {
         ++hit.cellsVisited;
         const std::uint8_t st = inside ? states_[idx] : unknown;
         if (st == occupied || (st == unknown && unknownBlocks))
@@ -773,6 +848,52 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
     return hit;
 }
 
+errt::PlanningMap::ClippedRay errt::PlanningMap::clipRay(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1,
+                                                         const Eigen::Vector3i &first, const Eigen::Vector3i &last,
+                                                         bool unknownBlocks) const
+{
+    ClippedRay c;
+    c.u0 = u0;
+    c.u1 = u1;
+    c.v0 = first;
+    c.v1 = c.last = last;
+    if (!u0.allFinite() || !u1.allFinite() || !(u1 - u0).allFinite())
+    {
+        c.outcome = ClippedRay::Blocked;
+        return c;
+    }
+    // Voxels outside the grid are unknown. A ray starting in the grid or the two rings of voxels around it, and
+    // leaving the rings, is stopped in the third ring at the latest: the part beyond it never matters.
+    constexpr int kRing = 2;
+    bool startMoved = false, endMoved = false;
+    if (!unknownBlocks)
+    {
+        // Nothing outside the grid blocks: only the part of the segment in the grid matters.
+        if (!clipToGrid(c.u0, c.u1, 0.0, startMoved, endMoved))
+            c.outcome = ClippedRay::Free;
+    }
+    else if (isNearGrid(first, kRing))
+    {
+        if (!isNearGrid(last, kRing) && !clipToGrid(c.u0, c.u1, kRing + 1.0, startMoved, endMoved))
+            c.outcome = ClippedRay::Free;
+    }
+    else if (!isNearGrid(first, kGridIndexLimit / 2) || !isNearGrid(last, kGridIndexLimit / 2))
+    {
+        // Starting outside the rings, the ray is stopped by the first voxel after its own, unless that is its end
+        // voxel; beyond 2^28 voxels from the grid it counts as stopped, as for a non-finite end.
+        c.outcome = ClippedRay::Blocked;
+    }
+    if (startMoved)
+        c.v0 = voxelOfGridUnits(c.u0);
+    if (endMoved)
+    {
+        c.v1 = voxelOfGridUnits(c.u1);
+        c.last =
+            Eigen::Vector3i::Constant(kGridIndexLimit + 1);  // the moved end's voxel is not the segment's end voxel
+    }
+    return c;
+}
+
 bool errt::PlanningMap::clipCenters(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, Eigen::Vector3i &a,
                                     Eigen::Vector3i &b) const
 {
@@ -781,8 +902,8 @@ bool errt::PlanningMap::clipCenters(const Eigen::Vector3d &lo, const Eigen::Vect
     for (int i = 0; i < 3; ++i)
     {
         // Voxel v has its centre at origin + (v + 0.5) res: include it when lo <= centre <= hi.
-        a[i] = std::max(0, static_cast<int>(std::ceil((lo[i] - origin_[i]) * inverseResolution_ - 0.5)));
-        b[i] = std::min(dims_[i] - 1, static_cast<int>(std::floor((hi[i] - origin_[i]) * inverseResolution_ - 0.5)));
+        a[i] = std::max(0, gridCeil((lo[i] - origin_[i]) * inverseResolution_ - 0.5));
+        b[i] = std::min(dims_[i] - 1, gridFloor((hi[i] - origin_[i]) * inverseResolution_ - 0.5));
         if (a[i] > b[i])
             return false;
     }

@@ -4,6 +4,7 @@
 #include "../sensor/WindowAny.h"
 
 #include <errt/Exception.h>
+#include <errt/map/GridIndex.h>
 #include <errt/map/PlanningMap.h>
 #include <errt/sensor/SensorModel.h>
 #include <errt/world/World.h>
@@ -149,8 +150,7 @@ errt::DiscoverableSpace::DiscoverableSpace(const World &world, const SensorModel
     };
     const double h = positionSpacing();
     const Eigen::Vector3d u = (start - index_.origin()) / h - Eigen::Vector3d::Constant(k == 1 ? 0.5 : 0.0);
-    const Eigen::Vector3i cell(static_cast<int>(std::floor(u.x())), static_cast<int>(std::floor(u.y())),
-                               static_cast<int>(std::floor(u.z())));
+    const Eigen::Vector3i cell(errt::gridFloor(u.x()), errt::gridFloor(u.y()), errt::gridFloor(u.z()));
     for (int c = 0; c < 8; ++c)
     {
         const Eigen::Vector3i q = cell + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <errt/map/Bounds.h>
+#include <errt/map/GridIndex.h>
 #include <errt/map/RayHit.h>
 #include <errt/map/VoxelState.h>
 
@@ -94,10 +95,13 @@ namespace errt
             return v.x() >= 0 && v.y() >= 0 && v.z() >= 0 && v.x() < dims_.x() && v.y() < dims_.y() &&
                    v.z() < dims_.z();
         }
-        /** @brief Voxel containing point @p p (voxels are half-open: [lo, hi)). May lie outside the grid. */
+        /**
+         * @brief Voxel containing point @p p (voxels are half-open: [lo, hi)). May lie outside the grid; coordinates
+         * saturate at kGridIndexLimit voxels from the origin (a non-finite coordinate gives an outside voxel).
+         */
         Eigen::Vector3i indexOf(const Eigen::Vector3d &p) const
         {
-            return ((p - origin_) * inverseResolution_).array().floor().cast<int>();
+            return voxelOfGridUnits((p - origin_) * inverseResolution_);
         }
         /** @brief World coordinates of the centre of voxel @p v. */
         Eigen::Vector3d centerOf(const Eigen::Vector3i &v) const
@@ -142,6 +146,8 @@ namespace errt
 
         /**
          * @brief True when the sphere swept from @p a to @p b touches no blocked voxel (exact capsule test).
+         * Non-finite segments are never free. The cost is bounded by the grid's size however far the ends lie
+         * (only the part within the robot's reach of the grid is traversed).
          */
         bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
 
@@ -158,6 +164,13 @@ namespace errt
          * @p from never blocks; the voxel containing @p to blocks only when @p endVoxelBlocks. Where the
          * segment passes exactly through a voxel edge or corner (crossings less than 1e-9 of the segment apart, not
          * past its end, count as one), the voxels sharing it are visited too.
+         *
+         * Only the part of the segment that can matter is traversed, so the cost is bounded by the grid's size
+         * however far the ends lie: with unknown voxels not blocking, the part inside the grid; else the part inside
+         * the grid grown by three voxels (a ray leaving it is stopped there by an unknown voxel). The tie tolerance
+         * is then a fraction of that part. A non-finite end, or an end more than 2^28 voxels from the grid on a ray
+         * that starts outside the grid grown by two voxels while unknown voxels block, gives a blocked ray
+         * with voxel (-1, -1, -1) and state Unknown.
          */
         RayHit castRay(const Eigen::Vector3d &from, const Eigen::Vector3d &to, bool unknownBlocks = true,
                        bool endVoxelBlocks = false) const;
@@ -218,10 +231,47 @@ namespace errt
         void buildSnapshot();
         void buildClearanceFlags();
         void dilateBlocked(std::vector<std::uint8_t> &mask) const;
-        /** Visit the voxels of the segment u0 -> u1 (grid units) until visit(x, y, z, inside, linearIndex)
-         * returns true; returns whether it did. */
+        /** Visit the voxels of the segment u0 -> u1 (grid units; voxels @p v0 and @p v1 hold its ends, within
+         * kGridIndexLimit) until visit(x, y, z, inside, linearIndex) returns true; returns whether it did. */
         template <typename Visit>
-        bool traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, Visit &&visit) const;
+        bool traverse(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, const Eigen::Vector3i &v0,
+                      const Eigen::Vector3i &v1, Visit &&visit) const;
+        /** The voxel holding the point at grid units @p u (saturated, as indexOf()). */
+        static Eigen::Vector3i voxelOfGridUnits(const Eigen::Vector3d &u)
+        {
+            if ((u.array().abs() < static_cast<double>(kGridIndexLimit)).all())
+                return u.array().floor().cast<int>();  // vectorised; NaN fails the test above
+            return Eigen::Vector3i(gridFloor(u.x()), gridFloor(u.y()), gridFloor(u.z()));
+        }
+        /** Clip the finite segment u0 -> u1 (grid units) to the grid box grown by @p margin voxels on every side,
+         * moving only the ends that lie outside it; false when no part of the segment lies in the box.
+         * @p startMoved and @p endMoved say which ends moved. */
+        bool clipToGrid(Eigen::Vector3d &u0, Eigen::Vector3d &u1, double margin, bool &startMoved,
+                        bool &endMoved) const;
+        /** The part of a ray that castRay() traverses, when an end lies outside the grid. */
+        struct ClippedRay
+        {
+            enum Outcome
+            {
+                Traverse,  ///< traverse u0 -> u1 from voxel v0 to v1; `last` is the segment's end voxel (or none)
+                Free,      ///< nothing that can block is left
+                Blocked    ///< blocked at no voxel, as by a non-finite end
+            } outcome{Traverse};
+            Eigen::Vector3d u0, u1;
+            Eigen::Vector3i v0, v1, last;
+        };
+        /** Cut the ray u0 -> u1 (grid units, end voxels @p first and @p last) to the part that can matter. */
+        ClippedRay clipRay(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, const Eigen::Vector3i &first,
+                           const Eigen::Vector3i &last, bool unknownBlocks) const;
+        /** Whether the sphere swept along @p a -> @p b (grid units @p u0 -> @p u1, end voxels @p v0, @p v1) meets a
+         * blocked voxel. */
+        bool sweepHits(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &u0,
+                       const Eigen::Vector3d &u1, const Eigen::Vector3i &v0, const Eigen::Vector3i &v1) const;
+        /** True when voxel @p v lies inside the grid grown by @p margin voxels on every side. */
+        bool isNearGrid(const Eigen::Vector3i &v, int margin) const
+        {
+            return (v.array() >= -margin).all() && (v.array() < dims_.array() + margin).all();
+        }
         bool sphereHitsNeighbours(const Eigen::Vector3d &p, const Eigen::Vector3i &cell) const;
         bool segmentHitsNeighbours(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                    const Eigen::Vector3i &cell) const;
@@ -247,5 +297,6 @@ namespace errt
         std::vector<std::uint8_t> states_;
         std::vector<std::uint8_t> flags_;
         std::vector<Eigen::Vector3i> neighbourOffsets_;  // cells whose box lies closer than robotRadius_ to a cell
+        int neighbourReach_{0};                          // largest |component| of neighbourOffsets_
     };
 }  // namespace errt

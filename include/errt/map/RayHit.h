@@ -14,6 +14,8 @@ namespace errt
         bool blocked{false};                                   ///< a blocking voxel lies on the segment
         Eigen::Vector3i voxel{Eigen::Vector3i::Constant(-1)};  ///< first blocking voxel (valid when blocked)
         VoxelState state{VoxelState::Unknown};                 ///< state of that voxel
-        std::size_t cellsVisited{0};                           ///< voxels traversed, side voxels of exact ties included
+        /// voxels traversed, side voxels of exact ties included; with unknown voxels not blocking, only those of the
+        /// segment's part in the grid
+        std::size_t cellsVisited{0};
     };
 }  // namespace errt

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <errt/map/GridIndex.h>
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -44,12 +46,12 @@ namespace errt
             return v.x() >= 0 && v.y() >= 0 && v.z() >= 0 && v.x() < dims_.x() && v.y() < dims_.y() &&
                    v.z() < dims_.z();
         }
-        /** @brief Voxel containing @p p (half-open boxes); may lie outside the world (check isInside()). */
+        /** @brief Voxel containing @p p (half-open boxes); may lie outside the world (check isInside()). Coordinates
+         * saturate as gridFloor() does. */
         Eigen::Vector3i voxelOf(const Eigen::Vector3d &p) const
         {
             const Eigen::Vector3d u = (p - origin_) / resolution_;
-            return Eigen::Vector3i(static_cast<int>(std::floor(u.x())), static_cast<int>(std::floor(u.y())),
-                                   static_cast<int>(std::floor(u.z())));
+            return Eigen::Vector3i(gridFloor(u.x()), gridFloor(u.y()), gridFloor(u.z()));
         }
         /** @brief Centre of voxel @p v. */
         Eigen::Vector3d centerOf(const Eigen::Vector3i &v) const

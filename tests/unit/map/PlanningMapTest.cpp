@@ -477,3 +477,120 @@ TEST(PlanningMap, ACrossingJustPastTheEndIsNoTie)
     EXPECT_FALSE(map.castRay(a, b, false, true).blocked);
     EXPECT_TRUE(map.isSegmentFree(a, b));
 }
+
+TEST(PlanningMap, FarEndsCostOneGridAndKeepTheAnswer)
+{
+    // An 8 m grid, free but for voxel (4, 4, 4). Ends up to 1e12 m away used to be traversed voxel by voxel (a
+    // segment to 1e7 m took seconds) and their voxel coordinates overflowed an int.
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {8, 8, 8}, false);
+    errt::test::setVoxel(*tree, 4, 4, 4, true);
+    const PlanningMap strict(tree, box({0, 0, 0}, {8, 8, 8}), opts(0.4));
+    const PlanningMap lenient(tree, box({0, 0, 0}, {8, 8, 8}), opts(0.4, 0.0, false));
+    const double far = 1e12;
+
+    // Unknown voxels not blocking: only the part in the grid is traversed.
+    auto hit = lenient.castRay({-far, 4.5, 4.5}, {far, 4.5, 4.5}, false);
+    EXPECT_TRUE(hit.blocked);
+    EXPECT_EQ(hit.voxel, Vector3i(4, 4, 4));
+    EXPECT_LE(hit.cellsVisited, 6u);
+    hit = lenient.castRay({-far, 1.5, 4.5}, {far, 1.5, 4.5}, false);
+    EXPECT_FALSE(hit.blocked);
+    EXPECT_LE(hit.cellsVisited, 10u);
+    EXPECT_EQ(lenient.castRay({-far, 1e9, 4.5}, {far, 1e9, 4.5}, false).cellsVisited, 0u);
+
+    // Unknown voxels blocking: a ray leaving the grid is stopped by the first voxel outside.
+    hit = strict.castRay({2.5, 1.5, 4.5}, {far, 1.5, 4.5});
+    EXPECT_TRUE(hit.blocked);
+    EXPECT_EQ(hit.voxel, Vector3i(8, 1, 4));
+    EXPECT_EQ(hit.state, VoxelState::Unknown);
+    hit = strict.castRay({2.5, 1.5, 4.5}, {-far, 1.5, 4.5});
+    EXPECT_EQ(hit.voxel, Vector3i(-1, 1, 4));
+    // From the second ring outward, the first voxel after the ray's own (the third ring) stops it.
+    hit = strict.castRay({-1.5, 1.5, 4.5}, {-far, 1.5, 4.5});
+    EXPECT_TRUE(hit.blocked);
+    EXPECT_EQ(hit.voxel, Vector3i(-3, 1, 4));
+    // From farther out, the voxel after the ray's own, as for any ray.
+    hit = strict.castRay({-99.5, 1.5, 4.5}, {2.5, 1.5, 4.5});
+    EXPECT_EQ(hit.voxel, Vector3i(-99, 1, 4));
+    EXPECT_FALSE(strict.castRay({-99.5, 1.5, 4.5}, {-98.5, 1.5, 4.5}).blocked);  // its own voxel and its end's
+    // Beyond 2^28 voxels from the grid, blocked as for a non-finite end.
+    hit = strict.castRay({-far, 1.5, 4.5}, {2.5, 1.5, 4.5});
+    EXPECT_TRUE(hit.blocked);
+    EXPECT_EQ(hit.voxel, Vector3i(-1, -1, -1));
+    EXPECT_TRUE(strict.castRay({1e300, 1.5, 4.5}, {2.5, 1.5, 4.5}).blocked);
+
+    // Swept spheres: far ends are free when unknown space does not block, and collide when it does.
+    EXPECT_TRUE(lenient.isSegmentFree({-far, 1.5, 4.5}, {far, 1.5, 4.5}));
+    EXPECT_FALSE(lenient.isSegmentFree({-far, 4.5, 4.5}, {far, 4.5, 4.5}));
+    EXPECT_FALSE(lenient.isSegmentFree({-far, 4.5, 3.6}, {far, 4.5, 3.6}));  // 0.4 m radius, 0.4 m below the box
+    EXPECT_TRUE(lenient.isSegmentFree({-far, 4.5, 3.55}, {far, 4.5, 3.55}));
+    EXPECT_TRUE(lenient.isSegmentFree({-far, 1e9, 4.5}, {far, -1e9, 4.5}));
+    EXPECT_TRUE(lenient.isSegmentFree({1e300, 1.5, 4.5}, {2.5, 1.5, 4.5}));
+    EXPECT_FALSE(strict.isSegmentFree({2.5, 1.5, 4.5}, {far, 1.5, 4.5}));
+    EXPECT_FALSE(strict.isSegmentFree({-far, 1.5, 4.5}, {2.5, 1.5, 4.5}));
+
+    // Points: coordinates saturate, far points are outside (unknown).
+    EXPECT_EQ(strict.indexOf({1e300, -1e300, 0.5}), Vector3i(errt::kGridIndexLimit, -errt::kGridIndexLimit, 0));
+    EXPECT_EQ(strict.indexOf({std::nan(""), 0.5, 0.5}).x(), -errt::kGridIndexLimit);
+    EXPECT_EQ(strict.stateAt({far, 0.5, 0.5}), VoxelState::Unknown);
+    EXPECT_FALSE(strict.isSphereFree({far, 0.5, 0.5}));
+    EXPECT_TRUE(lenient.isSphereFree({far, 0.5, 0.5}));
+    EXPECT_TRUE(lenient.isSphereFree({1e300, 1e300, 1e300}));
+    EXPECT_NEAR(lenient.distanceToBlocked({far, 4.5, 4.5}), far - 5.0, 1e-3);
+    EXPECT_EQ(strict.unknownInBox({-1e300, -1e300, -1e300}, {1e300, 1e300, 1e300}).size(), 0u);
+}
+
+TEST(PlanningMap, RaysAndSegmentsWithEndsOutsideAgreeWithBruteForce)
+{
+    // Unknown space not blocking: only the grid's voxels matter, wherever the ends lie; ends from 20 voxels before
+    // the grid to 20 after it check that clipping the segment to the grid changes no answer.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-20.0, 28.0);
+    for (std::uint32_t seed = 0; seed < 6; ++seed)
+    {
+        auto tree = errt::test::randomTree(1.0, {8, 8, 8}, 0.12, 0.05, seed + 40);
+        errt::test::setVoxel(*tree, 0, 0, 0, false);
+        const double radius = 0.2 + 0.15 * seed;
+        PlanningMap map(tree, box({0, 0, 0}, {8, 8, 8}), opts(radius, 0.0, false));
+        int blockedRays = 0, freeSegments = 0, blockedSegments = 0;
+        for (int k = 0; k < 300; ++k)
+        {
+            const Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+            const Vector3i first = map.indexOf(a), last = map.indexOf(b);
+            double bestT = 2.0, nearest = std::numeric_limits<double>::infinity();
+            Vector3i bestV(-1, -1, -1);
+            for (std::size_t i = 0; i < map.voxelCount(); ++i)
+            {
+                const Vector3i v = map.voxelAt(i);
+                const Vector3d lo = map.centerOf(v) - Vector3d::Constant(0.5);
+                if (map.isBlocked(v))
+                    nearest = std::min(nearest, bruteSegmentBox(a, b, lo, lo + Vector3d::Ones()));
+                if (v == first || v == last || map.state(v) != VoxelState::Occupied)
+                    continue;
+                double t;
+                if (segmentHitsBox(a, b, lo, lo + Vector3d::Ones(), t) && t < bestT)
+                {
+                    bestT = t;
+                    bestV = v;
+                }
+            }
+            const auto hit = map.castRay(a, b, false);
+            ASSERT_EQ(hit.blocked, bestT <= 1.0) << "seed " << seed << " ray " << k;
+            if (hit.blocked)
+            {
+                ++blockedRays;
+                EXPECT_EQ(hit.voxel, bestV);
+            }
+            if (std::abs(nearest - radius) > 1e-7)
+            {
+                (nearest >= radius ? freeSegments : blockedSegments)++;
+                ASSERT_EQ(map.isSegmentFree(a, b), nearest >= radius)
+                    << "seed " << seed << " a " << a.transpose() << " b " << b.transpose();
+            }
+        }
+        EXPECT_GT(blockedRays, 10);
+        EXPECT_GT(freeSegments, 10);
+        EXPECT_GT(blockedSegments, 10);
+    }
+}
