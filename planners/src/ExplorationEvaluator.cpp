@@ -122,7 +122,10 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
     {
         const std::size_t i = reached[k];
         Evaluation &e = evaluations_[i];
-        e.length = candidates[i].length;
+        // From the path itself: a caller's candidate may leave `length` at its default (infinity, and with K_d = 0 a
+        // NaN bound that would break the sort below).
+        e.length = candidates[i].path->length();
+        candidates[i].length = e.length;
         e.distanceCost = options_.distanceWeight * e.length;
         e.gain = gains[k];
         candidates[i].informationGain = static_cast<double>(e.gain);

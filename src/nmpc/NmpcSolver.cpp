@@ -159,6 +159,13 @@ public:
             !same(options.getPreviousInput(), o.getPreviousInput()) ||
             !same(options.inputLowerBounds, o.inputLowerBounds) || !same(options.inputUpperBounds, o.inputUpperBounds);
         const bool sameStructure = problem_ && options.horizon == options_.horizon;
+        // Ipopt builds its algorithm (barrier update, linear solver, scaling, ...) from the options at the first
+        // OptimizeTNLP; ReOptimizeTNLP keeps it. A changed Ipopt option therefore needs a fresh OptimizeTNLP.
+        const bool newAlgorithm =
+            rebuild || options.adaptiveBarrier != o.adaptiveBarrier || options.ipoptOptions != o.ipoptOptions ||
+            options.printLevel != o.printLevel || options.tolerance != o.tolerance ||
+            options.acceptableTolerance != o.acceptableTolerance ||
+            options.constraintTolerance != o.constraintTolerance || options.maxIterations != o.maxIterations;
         applyIpoptOptions(options);
         options_ = options;
         if (rebuild)
@@ -174,6 +181,8 @@ public:
             if (!sameStructure)
                 previousInputs_.clear();
         }
+        if (newAlgorithm)
+            optimized_ = false;
     }
 
     NmpcSummary solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0,
@@ -221,11 +230,15 @@ public:
         try
         {
             // Only MUMPS needs the process-wide lock; the frontal solver is reentrant (docs/nmpc.md, Threads).
+            // A fresh OptimizeTNLP also destroys the previous algorithm, and with it a MUMPS instance it used.
             std::unique_lock<std::mutex> lock(mumpsMutex(), std::defer_lock);
-            if (options_.linearSolver == NmpcOptions::LinearSolver::Mumps)
+            const bool mumps = options_.linearSolver == NmpcOptions::LinearSolver::Mumps;
+            if (mumps || (!optimized_ && algorithmUsesMumps_))
                 lock.lock();
+            algorithmUsesMumps_ = algorithmUsesMumps_ || mumps;  // until the call returns
             status = optimized_ ? app_->ReOptimizeTNLP(tnlp_) : app_->OptimizeTNLP(tnlp_);
             optimized_ = true;
+            algorithmUsesMumps_ = mumps;
         }
         catch (const std::exception &e)
         {
@@ -270,7 +283,10 @@ public:
                 summary.status = Status::NumericalError;
         }
         if (summary.succeeded() && !fromDefaultStart)
+        {
             previousInputs_ = summary.inputs;
+            tnlp_->keepMultipliers();
+        }
         summary.solveTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!summary.succeeded())
             OMPL_DEBUG("NmpcSolver: %s", summary.briefReport().c_str());
@@ -560,6 +576,7 @@ private:
     Ipopt::SmartPtr<detail::NmpcTnlp> tnlp_;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
     bool optimized_{false};
+    bool algorithmUsesMumps_{false};  // Ipopt's current algorithm holds a MUMPS instance
     std::vector<Eigen::VectorXd> previousInputs_;
 };
 

@@ -24,6 +24,21 @@ void errt::detail::NmpcTnlp::reset()
 {
     hasSolution_ = false;
     iterations_ = 0;
+    lastZL_.clear();
+    lastZU_.clear();
+    lastLambda_.clear();
+}
+
+void errt::detail::NmpcTnlp::keepMultipliers()
+{
+    if (lastZL_.empty())
+        return;
+    zL_.swap(lastZL_);
+    zU_.swap(lastZU_);
+    lambda_.swap(lastLambda_);
+    lastZL_.clear();
+    lastZU_.clear();
+    lastLambda_.clear();
 }
 
 bool errt::detail::NmpcTnlp::get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnzJac, Ipopt::Index &nnzHess,
@@ -145,9 +160,9 @@ void errt::detail::NmpcTnlp::finalize_solution(Ipopt::SolverReturn /*status*/, I
     hasSolution_ = true;
     if (zL != nullptr && zU != nullptr && (lambda != nullptr || m == 0))
     {
-        zL_.assign(zL, zL + n);
-        zU_.assign(zU, zU + n);
-        lambda_.assign(lambda, lambda + m);
+        lastZL_.assign(zL, zL + n);
+        lastZU_.assign(zU, zU + n);
+        lastLambda_.assign(lambda, lambda + m);
     }
 }
 

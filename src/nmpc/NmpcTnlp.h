@@ -25,8 +25,11 @@ namespace errt::detail
         const std::vector<double> &solution() const { return z_; }
         /** @brief True once finalize_solution() received a final iterate. */
         bool hasSolution() const { return hasSolution_; }
-        /** @brief True if the multipliers of a previous solve of this size are stored. */
+        /** @brief True if the multipliers of a previous solve of this size are stored (see keepMultipliers()). */
         bool hasMultipliers() const { return !zL_.empty(); }
+        /** @brief Keep the last solve's final multipliers for later warm starts (the solver does so when it keeps
+         * that solve's inputs, so that a warm start's inputs and multipliers come from the same solve). */
+        void keepMultipliers();
         /** @brief Iterations counted by intermediate_callback(). */
         unsigned int iterations() const { return iterations_; }
         /** @brief Forget the result of the previous solve (not the multipliers). */
@@ -60,6 +63,7 @@ namespace errt::detail
         const NmpcProblem &problem_;
         std::vector<double> z0_;
         std::vector<double> z_, zL_, zU_, lambda_;
+        std::vector<double> lastZL_, lastZU_, lastLambda_;  // the last solve's, until keepMultipliers()
         bool hasSolution_{false};
         unsigned int iterations_{0};
     };

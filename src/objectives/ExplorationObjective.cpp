@@ -5,6 +5,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -62,6 +63,12 @@ void errt::ExplorationObjective::solveActuation(const ompl::geometric::PathGeome
     actuation_->getSolver()->clearWarmStart();
     const NmpcSummary summary = actuation_->solvePath(path);
     terms.nmpcStatus = summary.status;
+    if (!NmpcSummary::isSuccess(summary.status) || !std::isfinite(summary.actuationCost))
+    {
+        // An unconverged solve's J_a is not eq. 10 (it can be 0): no total, as ERRT and the evaluator exclude it.
+        terms.actuation = terms.total = std::numeric_limits<double>::quiet_NaN();
+        return;
+    }
     terms.actuation = summary.actuationCost;
     terms.total = terms.lowerBound() + getActuationWeight() * terms.actuation;
 }

@@ -55,9 +55,9 @@ namespace errt
             double distanceCost{std::numeric_limits<double>::quiet_NaN()};     ///< J_d = K_d * length
             std::size_t gain{0};                                               ///< nu
             double explorationCost{std::numeric_limits<double>::quiet_NaN()};  ///< J_e = -K_nu * nu
-            double actuation{std::numeric_limits<double>::quiet_NaN()};        ///< J_a (NaN unless solved)
+            double actuation{std::numeric_limits<double>::quiet_NaN()};        ///< J_a (NaN unless solved, converged)
             NmpcSummary::Status nmpcStatus{NmpcSummary::Status::NotSolved};    ///< status of the NMPC solve
-            double total{std::numeric_limits<double>::quiet_NaN()};            ///< (J_d + J_e) + K_a * J_a
+            double total{std::numeric_limits<double>::quiet_NaN()};            ///< (J_d + J_e) + K_a * J_a, or NaN
 
             /** @brief J_d + J_e: a lower bound on total (J_a >= 0, K_a >= 0). */
             double lowerBound() const { return distanceCost + explorationCost; }
@@ -91,7 +91,8 @@ namespace errt
         /** @brief J_d, nu and J_e of @p path; no NMPC solve (actuation and total stay NaN). */
         Terms boundTerms(const ompl::geometric::PathGeometric &path) const;
 
-        /** @brief Complete @p terms (from boundTerms() of @p path) with J_a and the total: one NMPC solve. */
+        /** @brief Complete @p terms (from boundTerms() of @p path) with J_a and the total: one NMPC solve. A solve that
+         * does not converge (status not a success) leaves both NaN, with its status in Terms::nmpcStatus. */
         void solveActuation(const ompl::geometric::PathGeometric &path, Terms &terms) const;
 
         /** @brief Every term of @p path (one NMPC solve). @throws errt::Exception for an empty path. */

@@ -564,3 +564,88 @@ TEST(NmpcSolver, WarmStartGivesTheColdCostWithinTolerance)
         previous = cold.inputs;
     }
 }
+
+TEST(NmpcSolver, ChangedIpoptOptionsTakeEffectOnASolverThatHasSolved)
+{
+    // Ipopt fixes its barrier update (and linear solver, scaling, ...) when it builds its algorithm; re-solving kept
+    // the old one, so setOptions(adaptiveBarrier) had no effect on a solver that had solved, while solveAll's new
+    // helper solvers did apply it (answers depending on which thread took a path).
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    const auto path = turnPath({0, 0, 1.5}, 0.75, 20, 90);
+    errt::NmpcOptions monotone, adaptive;
+    adaptive.adaptiveBarrier = true;
+    errt::NmpcSolver fresh(uav(), adaptive);
+    const errt::NmpcSummary expected = fresh.solve(path, x0);
+    errt::NmpcSolver reused(uav(), monotone);
+    const errt::NmpcSummary before = reused.solve(path, x0);
+    ASSERT_TRUE(before.succeeded()) << before.briefReport();
+    reused.setOptions(adaptive);
+    reused.clearWarmStart();
+    const errt::NmpcSummary after = reused.solve(path, x0);
+    EXPECT_EQ(after.iterations, expected.iterations);
+    EXPECT_EQ(after.actuationCost, expected.actuationCost);
+    EXPECT_NE(before.iterations == after.iterations && before.actuationCost == after.actuationCost, true)
+        << "the two barrier updates should differ on this path";
+    // An extra Ipopt option likewise.
+    errt::NmpcOptions scaled = monotone;
+    scaled.ipoptOptions["nlp_scaling_method"] = "none";
+    errt::NmpcSolver freshScaled(uav(), scaled);
+    const errt::NmpcSummary expectedScaled = freshScaled.solve(path, x0);
+    reused.setOptions(scaled);
+    reused.clearWarmStart();
+    const errt::NmpcSummary afterScaled = reused.solve(path, x0);
+    EXPECT_EQ(afterScaled.iterations, expectedScaled.iterations);
+    EXPECT_EQ(afterScaled.actuationCost, expectedScaled.actuationCost);
+}
+
+TEST(NmpcSolver, AWarmStartTakesItsMultipliersFromTheSolveItsInputsCameFrom)
+{
+    // The inputs of a warm start are those of the last successful solve; the multipliers were those of the last
+    // solve of any kind (a failed one, or a solveAll cold solve of another path). Now both come from one solve: a
+    // warm start after other paths' solves is the same as one right after its own solve.
+    errt::NmpcOptions o;
+    o.initialGuess = errt::NmpcOptions::InitialGuess::Previous;
+    o.threads = 1;
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    const auto path = turnPath({0, 0, 1.5}, 0.75, 15, 45);
+    const auto other = turnPath({0, 0, 1.5}, 0.75, 30, -90);
+    errt::NmpcSolver direct(uav(), o), interleaved(uav(), o);
+    direct.solve(path, x0);
+    const errt::NmpcSummary expected = direct.solve(path, x0);
+    interleaved.solve(path, x0);
+    interleaved.solveAll({&other, &other}, x0);  // cold solves: they keep neither their inputs nor multipliers
+    const errt::NmpcSummary warm = interleaved.solve(path, x0);
+    ASSERT_TRUE(warm.warmStarted);
+    EXPECT_EQ(warm.iterations, expected.iterations);
+    EXPECT_EQ(warm.actuationCost, expected.actuationCost);
+}
+
+TEST(NmpcSolver, SwitchingFromMumpsToFrontalKeepsOtherMumpsSolversSafe)
+{
+    // Replacing a MUMPS-based algorithm destroys its MUMPS instance, which must not happen while another thread's
+    // MUMPS solver runs (MUMPS's teardown is not thread-safe). One thread switches a solver back and forth while
+    // another solves with MUMPS; the answers stay those of a lone solver (run under the sanitizers in CI).
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    const auto paths = branchingPaths();
+    errt::NmpcOptions mumps, frontal;
+    mumps.linearSolver = errt::NmpcOptions::LinearSolver::Mumps;
+    errt::NmpcSolver reference(uav(), mumps);
+    std::vector<double> expected;
+    for (const auto &p : paths)
+        expected.push_back(reference.solve(p, x0).actuationCost);
+    std::vector<double> got(paths.size());
+    std::thread worker([&] {
+        errt::NmpcSolver s(uav(), mumps);
+        for (std::size_t i = 0; i < paths.size(); ++i)
+            got[i] = s.solve(paths[i], x0).actuationCost;
+    });
+    errt::NmpcSolver switching(uav(), mumps);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+        switching.setOptions(i % 2 ? frontal : mumps);
+        EXPECT_TRUE(switching.solve(paths[i], x0).succeeded());
+    }
+    worker.join();
+    for (std::size_t i = 0; i < paths.size(); ++i)
+        EXPECT_EQ(got[i], expected[i]) << "path " << i;
+}

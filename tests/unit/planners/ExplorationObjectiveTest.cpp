@@ -372,3 +372,29 @@ TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)
         EXPECT_NE(std::string(e.what()).find("'min_goal_distance'"), std::string::npos) << e.what();
     }
 }
+
+TEST(ExplorationObjective, AnUnconvergedSolveHasNoActuationAndNoTotal)
+{
+    // A path of 6 m steps (12 m/s at T_s = 0.5 s) that the NMPC cannot track: its solve does not converge, and its
+    // J_a (the last iterate's, not eq. 10) used to be reported as the actuation and summed into the total, which
+    // `bench planning` recorded for the baselines' paths.
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    const errt::ExplorationObjective objective(setup.si, setup.gain, setup.solver, x0, 1.0, 1.0, 1.0);
+    ompl::geometric::PathGeometric path(setup.si);
+    ob::ScopedState<ob::RealVectorStateSpace> s(setup.si);
+    for (int k = 0; k < 8; ++k)
+    {
+        s[0] = cave.start.x();
+        s[1] = cave.start.y();
+        s[2] = cave.start.z() + (k % 2 ? 6.0 : 0.0) * (k % 4 == 1 ? 1.0 : -1.0);
+        path.append(s.get());
+    }
+    const errt::ExplorationObjective::Terms t = objective.evaluatePath(path);
+    ASSERT_FALSE(errt::NmpcSummary::isSuccess(t.nmpcStatus)) << "the path was meant to be untrackable";
+    EXPECT_TRUE(std::isnan(t.actuation));
+    EXPECT_TRUE(std::isnan(t.total));
+    EXPECT_TRUE(std::isnan(objective.pathTotal(path).value()));
+    EXPECT_TRUE(std::isfinite(t.lowerBound()));
+}

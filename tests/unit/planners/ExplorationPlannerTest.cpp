@@ -256,6 +256,39 @@ TEST(ExplorationEvaluator, WithoutGainAndActuationWeightsTheShortestPathWins)
     EXPECT_LE(evaluator.getSolveCount(), 2u);  // J_a = 0 weight: the first total equals its bound
 }
 
+TEST(ExplorationEvaluator, TakesTheLengthFromThePathNotFromTheCandidate)
+{
+    // A caller's candidates with `length` left at its default (infinity): the bound was K_d * inf, and with K_d = 0 a
+    // NaN that broke the sort's ordering. The evaluator measures the path itself and selects as with lengths set.
+    const Cave cave(1);
+    const std::vector<errt::Candidate> base = candidatesOf(cave, 5);
+    EvaluationSetup setup(cave, 20);
+    for (const double kD : {1.0, 0.0})
+    {
+        errt::ExplorationEvaluator::Options o;
+        o.distanceWeight = kD;
+        errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, errt::ExplorationProblem::uavState(cave.start),
+                                             o);
+        std::vector<errt::Candidate> withLengths = base, without = base;
+        for (errt::Candidate &c : without)
+            c.length = std::numeric_limits<double>::infinity();
+        evaluator.evaluate(withLengths);
+        const int expected = evaluator.getSelected();
+        const std::vector<errt::ExplorationEvaluator::Evaluation> reference = evaluator.getEvaluations();
+        evaluator.evaluate(without);
+        ASSERT_GE(expected, 0);
+        EXPECT_EQ(evaluator.getSelected(), expected) << "K_d " << kD;
+        for (std::size_t i = 0; i < base.size(); ++i)
+        {
+            if (base[i].reached && base[i].path)
+            {
+                EXPECT_EQ(evaluator.getEvaluations()[i].lowerBound, reference[i].lowerBound) << "candidate " << i;
+                EXPECT_EQ(without[i].length, base[i].length) << "candidate " << i;
+            }
+        }
+    }
+}
+
 TEST(ExplorationEvaluator, WithALargeGainWeightTheHighestGainPathWins)
 {
     const Cave cave(2);
