@@ -75,9 +75,13 @@ case "$cmd" in
     mkdir -p "$BUILD_DIR"
     configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF
     # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out. An option
-    # given in ARGS replaces its default here (CLI11 refuses an option given twice).
+    # given in ARGS replaces its default here (CLI11 refuses an option given twice). With ARGS, the results go to
+    # errt explore's own default folder (named after world, tuning, planner and seed) unless ARGS give --out, so that
+    # another mission does not overwrite the main job's folder.
     args=()
-    for default in "--world cave" "--tuning greedy" "--seed 1" "--out ${OUT_DIR:-results/cave}"; do
+    defaults=("--world cave" "--tuning greedy" "--seed 1")
+    [ $# -gt 0 ] || defaults+=("--out ${OUT_DIR:-results/cave}")
+    for default in "${defaults[@]}"; do
       option=${default%% *}
       given=0
       for a in "$@"; do

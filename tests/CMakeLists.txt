@@ -103,7 +103,7 @@ errt_add_test(test_mission
 # `errt explore` end to end on tests/data/two_rooms.bt (tests/cli/ExploreCliTest.cmake).
 foreach(case complete pictures missing_world corrupt_world start_in_obstacle start_outside bad_tuning
              mesh_no_triangles mesh_world unknown_mission_key
-             bad_lateral_speed tuning_mission_keys)
+             bad_lateral_speed tuning_mission_keys mission_inputs)
   add_test(NAME cli_explore_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_explore_${case} -DCASE=${case}

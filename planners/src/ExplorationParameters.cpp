@@ -48,7 +48,7 @@ std::string errt::ExplorationParameters::validate() const
         inRange("K_a", kA, 0.0, 1e6),
         vectorInRange("Q_u", qU, 0.0, 1e6),
         vectorInRange("Q_du", qDu, 0.0, 1e6),
-        countInRange<unsigned int>("iter", iter, 1, 100000000),
+        countInRange<unsigned int>("iter", iter, 1, kMaxIterations),
         inRange("g_res", gRes, 0.0, 10.0, " m (0 = the octree's resolution)"),
         countInRange<unsigned int>("n_p", nP, 1, 1000),
         inRange("robot_radius", robotRadius, 0.01, 10.0, " m"),

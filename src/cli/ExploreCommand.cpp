@@ -47,9 +47,10 @@ namespace
         CLI::Option *timeLimitOption{nullptr};
         CLI::Option *plannerOption{nullptr};
         CLI::Option *planningChargeOption{nullptr};
+        CLI::Option *seedOption{nullptr};
     };
 
-    std::string defaultOut(const ExploreArgs &args)
+    std::string defaultOut(const ExploreArgs &args, const errt::MissionOptions &options)
     {
         std::string name = args.world;
         const auto slash = name.find_last_of('/');
@@ -58,8 +59,8 @@ namespace
         const auto dot = name.find_last_of('.');
         if (dot != std::string::npos && dot > 0)
             name = name.substr(0, dot);
-        return "results/explore-" + name + "-" + args.tuning.substr(args.tuning.find_last_of('/') + 1) + "-seed" +
-               std::to_string(args.seed);
+        return "results/explore-" + name + "-" + args.tuning.substr(args.tuning.find_last_of('/') + 1) + "-" +
+               errt::toString(options.planner.planner) + "-seed" + std::to_string(options.seed);
     }
 
     bool given(const CLI::Option *option)
@@ -91,7 +92,8 @@ namespace
             errt::cli::require(
                 options.planner.planner != errt::ExplorationPlanner::RRTstar,
                 "--tuning " + args.tuning + ": planner 'rrtstar' cannot fly a mission (errt, nbvp or frontier can)");
-        options.seed = args.seed;
+        // The mission's seed: --seed, else the tuning file's `seed` (the planner's calls derive theirs from it).
+        options.seed = given(args.seedOption) ? args.seed : options.planner.seed;
         std::string error = options.validate();
         errt::cli::require(error.empty(), "--tuning " + args.tuning + ": " + error);
         options.start = start;
@@ -119,13 +121,13 @@ namespace
                 message += " (the world's own start; give another with --start X Y Z)";
             throw errt::cli::CliError(message);
         }
-        const std::string out = args.out.empty() ? defaultOut(args) : args.out;
+        const std::string out = args.out.empty() ? defaultOut(args, options) : args.out;
         errt::cli::createOutputFolder(out);  // before the mission, not after it
         const bool tty = isatty(fileno(stderr)) != 0;
         if (!args.quiet)
             std::cerr << "errt explore: " << world.description() << ", " << mission->discoverable().size()
                       << " discoverable voxels, start (" << mission->start().transpose() << "), tuning " << args.tuning
-                      << ", seed " << args.seed << std::endl;
+                      << ", seed " << options.seed << std::endl;
         const auto progress = [&](const errt::MissionLog &log, const errt::MissionSummary &s) {
             if (args.quiet)
                 return;
@@ -149,8 +151,11 @@ namespace
         extra["start"] = {mission->start().x(), mission->start().y(), mission->start().z()};
         extra["planner"] = errt::toString(options.planner.planner);
         extra["tuning"] = args.tuning;
-        extra["seed"] = args.seed;
+        extra["seed"] = options.seed;
         extra["time_limit_s"] = options.timeLimit;
+        // null: each call's measured planning time is charged.
+        extra["planning_charge_s"] =
+            options.planningCharge >= 0.0 ? nlohmann::json(options.planningCharge) : nlohmann::json(nullptr);
         errt::cli::writeMissionOutputs(out, *mission, summary, extra);
         std::string plotError;
         if (!args.noPlots)
@@ -194,16 +199,17 @@ void errt::cli::registerExploreCommand(CLI::App &app)
     cmd->add_option("--start", args->start, "Start position X Y Z (default: the world's start)")->expected(3);
     cmd->add_option("--resolution", args->resolution,
                     "Grid the mission plans and simulates on [m] (default: the world's own)");
-    cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise)")
-        ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
-        ->capture_default_str();
+    args->seedOption =
+        cmd->add_option("--seed", args->seed, "Seed of the mission (planner and noise; default: the tuning's seed, 1)")
+            ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
+            ->capture_default_str();
     cmd->add_option("--tuning", args->tuning, "greedy, conservative or a YAML file")->capture_default_str();
     args->timeLimitOption =
         cmd->add_option("--time-limit", args->timeLimit, "Mission time limit [s] (default: the tuning's, 1200 s)");
     args->plannerOption = cmd->add_option("--planner", args->planner,
                                           "Planner: errt, nbvp (next-best-view baseline) or frontier (frontier + "
                                           "RRT*) (default: the tuning's, errt)");
-    cmd->add_option("--out", args->out, "Output folder (default: results/explore-<world>-<tuning>-seed<S>)");
+    cmd->add_option("--out", args->out, "Output folder (default: results/explore-<world>-<tuning>-<planner>-seed<S>)");
     args->planningChargeOption = cmd->add_option(
         "--planning-charge", args->planningCharge,
         "Planning seconds charged to the mission clock per call (negative = measured; default: the tuning's, -1)");

@@ -1,5 +1,6 @@
 #include "MissionConfig.h"
 
+#include "common/MessageText.h"
 #include "CliError.h"
 #include "PlannerConfig.h"
 #include "YamlFields.h"
@@ -32,7 +33,11 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
         {"integration_step", number("integration_step", o.vehicle.integrationStep)},
         {"max_in_flight_turn",
          [&](const YAML::Node &n) {
-             o.maxInFlightTurn = yamlNumber(s, "max_in_flight_turn", n) * 3.14159265358979323846 / 180.0;
+             const double degrees = yamlNumber(s, "max_in_flight_turn", n);
+             if (!(degrees >= 0.0 && degrees <= 180.0))
+                 throw CliError(yamlWhere(s, "max_in_flight_turn", n) + ": 'max_in_flight_turn' is " +
+                                detail::numberText(degrees) + " degrees; it must be in [0, 180] degrees");
+             o.maxInFlightTurn = degrees * 3.14159265358979323846 / 180.0;
          }},
         {"max_in_flight_lateral_speed", number("max_in_flight_lateral_speed", o.maxInFlightLateralSpeed)},
         {"max_failed_plans",

@@ -130,6 +130,12 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     createOutputFolder(dir);
     const fs::path root(dir);
     const MissionLog &log = mission.log();
+    // An earlier mission's pictures must not sit next to this one's results (with --no-plots, or when drawing fails).
+    for (const char *picture : {"coverage.png", "map.png"})
+    {
+        std::error_code ignored;
+        fs::remove(root / picture, ignored);
+    }
 
     {
         nlohmann::json j = summaryJson(summary);

@@ -1,6 +1,9 @@
 #include <errt/mission/ExplorationMission.h>
 
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
+#include <errt/map/PlanningMap.h>
 #include <errt/map/StatePosition.h>
 #include <errt/mission/DiscoverableSpace.h>
 #include <errt/mission/DiscoverySimulator.h>
@@ -80,6 +83,12 @@ errt::ExplorationMission::ExplorationMission(const World &world, const MissionOp
         throw Exception(out.str());
     }
     const auto &p = options_.planner;
+    // Checked here, not at the first planning call (after the discoverable set and the output folder were made).
+    if (p.gRes != 0.0 && PlanningMap::poolFactor(p.gRes, world_.resolution()) == 0)
+        throw Exception("ExplorationMission: parameter 'g_res' is " + detail::numberText(p.gRes) +
+                        "; it must be 0 (the world's resolution) or a positive integer multiple of the world's "
+                        "resolution " +
+                        detail::numberText(world_.resolution()));
     LidarModel discoverySensor(p.rS + options_.discoveryMargin, p.thetaS, p.lS);
     discoverable_ = std::make_shared<const DiscoverableSpace>(world_, discoverySensor, start_, p.robotRadius);
 }
@@ -163,8 +172,9 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
     const auto plan = [&](bool inFlight) {
         ExplorationProblem::Parameters p = params;
         p.seed = callSeed(options_.seed, log_.plans.size());
-        // Retries after failures: more iterations (up to 32x), new seed.
-        p.iter = params.iter * (1u << std::min(failures, 5u));
+        // Retries after failures: more iterations (up to 32x, and never past the planner's limit), new seed.
+        p.iter = static_cast<unsigned int>(std::min<std::uint64_t>(std::uint64_t{params.iter} << std::min(failures, 5u),
+                                                                   ExplorationProblem::Parameters::kMaxIterations));
         // Retries sample goals in the whole known map: a local box may hold goals the tree cannot reach.
         if (failures > 0)
             p.localBox = false;

@@ -22,8 +22,9 @@ namespace
 
 std::string errt::VehicleSimulator::Options::validate() const
 {
-    if (!std::isfinite(integrationStep) || !(integrationStep > 0.0 && integrationStep <= 0.1))
-        return bad("integrationStep", integrationStep, "finite and in (0, 0.1]");
+    // Below 1e-4 s a mission takes hours (and 1e-300 overflowed the sub-step count).
+    if (!std::isfinite(integrationStep) || !(integrationStep >= 1e-4 && integrationStep <= 0.1))
+        return bad("integrationStep", integrationStep, "finite and in [1e-4, 0.1]");
     if (!std::isfinite(positionNoise) || !(positionNoise >= 0.0))
         return bad("positionNoise", positionNoise, "finite and >= 0");
     if (!std::isfinite(velocityNoise) || !(velocityNoise >= 0.0))

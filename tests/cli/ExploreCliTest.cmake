@@ -120,6 +120,59 @@ elseif(CASE STREQUAL "tuning_mission_keys")
   # A bad output folder is found before the mission, not after it.
   file(WRITE "${WORK}/plain_file" "")
   run("cannot create the output folder" explore --world "${WORLD}" ${FAST} --out "${WORK}/plain_file/sub")
+elseif(CASE STREQUAL "mission_inputs")
+  # Retries double the tree iterations up to 32x: with iter 1e8 the first retry asked for 2e8, which the planner
+  # refused, and the mission died with no outputs. g_res 2 puts the start in unknown space, so every call fails.
+  file(WRITE "${WORK}/big.yaml" "g_res: 2\niter: 100000000\n")
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/big.yaml" --planning-charge 0.05 --quiet --no-plots
+      --out "${WORK}/big")
+  file(READ "${WORK}/big/summary.json" summary)
+  string(JSON outcome GET "${summary}" outcome)
+  string(JSON failed GET "${summary}" failed_plans)
+  if(NOT outcome STREQUAL "stalled" OR failed LESS 2)
+    message(FATAL_ERROR "expected a stalled mission after failed retries:\n${summary}")
+  endif()
+  # A g_res that is no multiple of the world's resolution is refused before anything is made.
+  file(WRITE "${WORK}/gres.yaml" "g_res: 1.5\n")
+  run(".*g_res' is 1.5; it must be 0 \\(the world's resolution\\) or a positive integer multiple" explore
+      --world "${WORLD}" --tuning "${WORK}/gres.yaml" --out "${WORK}/gres")
+  if(EXISTS "${WORK}/gres")
+    message(FATAL_ERROR "an output folder was made for a refused tuning")
+  endif()
+  # The turn limit is written in degrees, and so is its error.
+  file(WRITE "${WORK}/turn.yaml" "mission:\n  max_in_flight_turn: 200\n")
+  run(".*'max_in_flight_turn' is 200 degrees; it must be in \\[0, 180\\] degrees" explore --world "${WORLD}"
+      --tuning "${WORK}/turn.yaml" --out "${WORK}/turn")
+  file(WRITE "${WORK}/period.yaml" "mission:\n  control_period: 3\n")
+  run(".*'control_period' is 3; it must be in \\(0, 0.2\\] s" explore --world "${WORLD}"
+      --tuning "${WORK}/period.yaml" --out "${WORK}/period")
+  file(WRITE "${WORK}/step.yaml" "mission:\n  integration_step: 1e-300\n")
+  run(".*integrationStep.*must be finite and in \\[1e-4, 0.1\\]" explore --world "${WORLD}"
+      --tuning "${WORK}/step.yaml" --out "${WORK}/step")
+  # The tuning's seed is the mission's seed unless --seed is given; summary.json records it and the charge.
+  file(WRITE "${WORK}/seed.yaml" "n_goal: 10\niter: 400\nn_p: 20\nseed: 7\nmission:\n  time_limit: 3\n")
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/seed.yaml" --planning-charge 0.1 --quiet --no-plots
+      --out "${WORK}/seed")
+  file(READ "${WORK}/seed/summary.json" summary)
+  string(JSON seed GET "${summary}" seed)
+  string(JSON charge GET "${summary}" planning_charge_s)
+  if(NOT seed EQUAL 7 OR NOT charge EQUAL 0.1)
+    message(FATAL_ERROR "seed ${seed} (expected the tuning's 7), planning_charge_s ${charge} (expected 0.1)")
+  endif()
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/seed.yaml" --seed 2 --quiet --no-plots --out "${WORK}/flag")
+  file(READ "${WORK}/flag/summary.json" summary)
+  string(JSON seed GET "${summary}" seed)
+  string(JSON charge TYPE "${summary}" planning_charge_s)
+  if(NOT seed EQUAL 2 OR NOT charge STREQUAL "NULL")
+    message(FATAL_ERROR "seed ${seed} (expected --seed 2), planning_charge_s ${charge} (expected null: measured)")
+  endif()
+  # An earlier mission's pictures do not stay next to a new mission's results.
+  file(WRITE "${WORK}/flag/coverage.png" "stale")
+  file(WRITE "${WORK}/flag/map.png" "stale")
+  run(ok explore --world "${WORLD}" --tuning "${WORK}/seed.yaml" --seed 2 --quiet --no-plots --out "${WORK}/flag")
+  if(EXISTS "${WORK}/flag/coverage.png" OR EXISTS "${WORK}/flag/map.png")
+    message(FATAL_ERROR "a stale picture was left in the output folder")
+  endif()
 elseif(CASE STREQUAL "bad_tuning")
   run(".*no_such_tuning" explore --world "${WORLD}" --tuning no_such_tuning --out "${WORK}/x")
 else()

@@ -33,8 +33,8 @@ namespace errt
         double replanDistance{1.5};
         /**
          * @brief An in-flight plan whose path starts by turning more than this from the vehicle's velocity is not
-         * taken [rad] (in [0, pi]; pi = take every plan). The current path is kept and the next plan comes at its
-         * end, with the vehicle slowing down.
+         * taken [rad] (in [0, pi]; pi = no turn limit, maxInFlightLateralSpeed still applies). The current path is kept
+         * and the next plan comes at its end, with the vehicle slowing down.
          */
         double maxInFlightTurn{60.0 * 3.14159265358979323846 / 180.0};
         /**
@@ -43,7 +43,7 @@ namespace errt
          * velocity out, and the vehicle drifts off the new path meanwhile (about 0.3 s of it at the default gains).
          */
         double maxInFlightLateralSpeed{0.8};
-        /** @brief Controller period [s] (> 0). */
+        /** @brief Controller period [s] (in (0, 0.2]; longer holds make the path follower unstable). */
         double controlPeriod{0.05};
         /** @brief Sensor scan period [s] (> 0). */
         double sensorPeriod{0.2};

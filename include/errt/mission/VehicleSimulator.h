@@ -40,7 +40,7 @@ namespace errt
         /** @brief Simulation settings. */
         struct Options
         {
-            /** @brief RK4 sub-step [s] (finite, in (0, 0.1]). */
+            /** @brief RK4 sub-step [s] (finite, in [1e-4, 0.1]). */
             double integrationStep{0.01};
             /** @brief Standard deviation of the position noise of measuredState() [m] (>= 0). */
             double positionNoise{0.02};

@@ -36,16 +36,18 @@ namespace errt
         double kA{1.0};                      ///< K_a: actuation weight, [0, 1e6] (the paper's sum has K_a = 1)
         Eigen::Vector3d qU{2.0, 2.0, 2.0};   ///< Q_u: diagonal of the NMPC input weight, each in [0, 1e6]
         Eigen::Vector3d qDu{2.0, 2.0, 2.0};  ///< Q_du: diagonal of the input-rate weight, each in [0, 1e6]
-        unsigned int iter{1500};             ///< iter: tree iterations, [1, 1e8]
-        double gRes{0.0};                    ///< g_res: grid resolution [m], [0, 10]; 0 = the octree's own
-        unsigned int nP{50};                 ///< n_p: NMPC horizon, [1, 1000]
-        double robotRadius{0.4};             ///< robot_radius: robot sphere radius [m], [0.01, 10]
-        double range{1.5};                   ///< range: tree extension length [m], [0.01, 1000] (RRT*'s `range`)
-        double goalRadius{0.5};              ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
-        double interpolationSpacing{0.75};   ///< interpolation_spacing: path point spacing [m], [0.01, 100]
-        std::uint64_t seed{1};               ///< seed: seed of goals and tree, [1, 2^32 - 1]
-        bool pruning{true};                  ///< pruning: exact lower-bound pruning of NMPC solves
-        bool localBox{false};                ///< local_box: sample goals near the robot first (whole map fallback)
+        /** @brief The largest `iter` (1e8). */
+        static constexpr unsigned int kMaxIterations = 100000000;
+        unsigned int iter{1500};            ///< iter: tree iterations, [1, kMaxIterations]
+        double gRes{0.0};                   ///< g_res: grid resolution [m], [0, 10]; 0 = the octree's own
+        unsigned int nP{50};                ///< n_p: NMPC horizon, [1, 1000]
+        double robotRadius{0.4};            ///< robot_radius: robot sphere radius [m], [0.01, 10]
+        double range{1.5};                  ///< range: tree extension length [m], [0.01, 1000] (RRT*'s `range`)
+        double goalRadius{0.5};             ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
+        double interpolationSpacing{0.75};  ///< interpolation_spacing: path point spacing [m], [0.01, 100]
+        std::uint64_t seed{1};              ///< seed: seed of goals and tree, [1, 2^32 - 1]
+        bool pruning{true};                 ///< pruning: exact lower-bound pruning of NMPC solves
+        bool localBox{false};               ///< local_box: sample goals near the robot first (whole map fallback)
         Eigen::Vector3d localBoxHalfExtent{15.0, 15.0, 15.0};  ///< local_box_half_extent [m], each in [0.1, 10000]
         double minGoalDistance{0.0};  ///< min_goal_distance: least goal distance from the robot [m], [0, 1000]
         ExplorationPlanner planner{ExplorationPlanner::ERRT};  ///< tree planner (not an ERRT parameter)
