@@ -76,11 +76,13 @@ case "$cmd" in
     configure_and_build "$BUILD_DIR" -DERRT_BUILD_TESTS=OFF -DERRT_BUILD_BENCHMARKS=OFF
     # An exploration mission on the built-in cave with the greedy tuning: results and pictures in $out. An option
     # given in ARGS replaces its default here (CLI11 refuses an option given twice). With ARGS, the results go to
-    # errt explore's own default folder (named after world, tuning, planner and seed) unless ARGS give --out, so that
-    # another mission does not overwrite the main job's folder.
+    # errt explore's own default folder (named after world, tuning, planner and seed) unless ARGS give --out or OUT_DIR
+    # is set, so that another mission does not overwrite the main job's folder.
     args=()
-    defaults=("--world cave" "--tuning greedy" "--seed 1")
-    [ $# -gt 0 ] || defaults+=("--out ${OUT_DIR:-results/cave}")
+    defaults=("--world cave" "--tuning greedy")
+    if [ $# -eq 0 ] || [ -n "${OUT_DIR:-}" ]; then
+      defaults+=("--out ${OUT_DIR:-results/cave}")
+    fi
     for default in "${defaults[@]}"; do
       option=${default%% *}
       given=0

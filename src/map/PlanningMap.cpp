@@ -660,6 +660,10 @@ bool errt::PlanningMap::traverse(const Eigen::Vector3d &u0, const Eigen::Vector3
             x = px;
             y = py;
             z = pz;
+            // With both ends inside, only a tie at the end on the grid's lower face steps out (at t = 1): its side
+            // voxels are visited, and nothing is left.
+            if (allInside && !inside(x, y, z))
+                return false;
             idx = allInside ? static_cast<long long>(linear(x, y, z)) : 0;
             remaining -= tied;
         }
@@ -868,8 +872,9 @@ errt::PlanningMap::ClippedRay errt::PlanningMap::clipRay(const Eigen::Vector3d &
     bool startMoved = false, endMoved = false;
     if (!unknownBlocks)
     {
-        // Nothing outside the grid blocks: only the part of the segment in the grid matters.
-        if (!clipToGrid(c.u0, c.u1, 0.0, startMoved, endMoved))
+        // Nothing outside the grid blocks: only the part of the segment in the grid matters. The margin of one voxel
+        // keeps a tie on the grid's face inside the traversed part, and puts a moved end outside the grid.
+        if (!clipToGrid(c.u0, c.u1, 1.0, startMoved, endMoved))
             c.outcome = ClippedRay::Free;
     }
     else if (isNearGrid(first, kRing))

@@ -159,13 +159,12 @@ public:
             !same(options.getPreviousInput(), o.getPreviousInput()) ||
             !same(options.inputLowerBounds, o.inputLowerBounds) || !same(options.inputUpperBounds, o.inputUpperBounds);
         const bool sameStructure = problem_ && options.horizon == options_.horizon;
-        // Ipopt builds its algorithm (barrier update, linear solver, scaling, ...) from the options at the first
-        // OptimizeTNLP; ReOptimizeTNLP keeps it. A changed Ipopt option therefore needs a fresh OptimizeTNLP.
+        // Ipopt builds its algorithm (barrier update, linear solver, scaling, ...) from the options at OptimizeTNLP;
+        // ReOptimizeTNLP keeps it (it re-reads only what the algorithm's parts read at each solve: tolerances, the
+        // iteration limit, the print level). The barrier update and the extra options may choose parts: they need a
+        // fresh OptimizeTNLP (the Hessian and the linear solver rebuild the problem anyway).
         const bool newAlgorithm =
-            rebuild || options.adaptiveBarrier != o.adaptiveBarrier || options.ipoptOptions != o.ipoptOptions ||
-            options.printLevel != o.printLevel || options.tolerance != o.tolerance ||
-            options.acceptableTolerance != o.acceptableTolerance ||
-            options.constraintTolerance != o.constraintTolerance || options.maxIterations != o.maxIterations;
+            rebuild || options.adaptiveBarrier != o.adaptiveBarrier || options.ipoptOptions != o.ipoptOptions;
         applyIpoptOptions(options);
         options_ = options;
         if (rebuild)

@@ -166,11 +166,11 @@ namespace errt
          * past its end, count as one), the voxels sharing it are visited too.
          *
          * Only the part of the segment that can matter is traversed, so the cost is bounded by the grid's size
-         * however far the ends lie: with unknown voxels not blocking, the part inside the grid; else the part inside
-         * the grid grown by three voxels (a ray leaving it is stopped there by an unknown voxel). The tie tolerance
-         * is then a fraction of that part. A non-finite end, or an end more than 2^28 voxels from the grid on a ray
-         * that starts outside the grid grown by two voxels while unknown voxels block, gives a blocked ray
-         * with voxel (-1, -1, -1) and state Unknown.
+         * however far the ends lie: with unknown voxels not blocking, the part inside the grid grown by one voxel;
+         * else the part inside the grid grown by three voxels (a ray leaving it is stopped there by an unknown voxel).
+         * The tie tolerance is then a fraction of that part. A non-finite end, or an end more than 2^28 voxels from the
+         * grid on a ray that starts outside the grid grown by two voxels while unknown voxels block, or ends whose grid
+         * coordinates overflow a double, give a blocked ray with voxel (-1, -1, -1) and state Unknown.
          */
         RayHit castRay(const Eigen::Vector3d &from, const Eigen::Vector3d &to, bool unknownBlocks = true,
                        bool endVoxelBlocks = false) const;

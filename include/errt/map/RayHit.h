@@ -15,7 +15,7 @@ namespace errt
         Eigen::Vector3i voxel{Eigen::Vector3i::Constant(-1)};  ///< first blocking voxel (valid when blocked)
         VoxelState state{VoxelState::Unknown};                 ///< state of that voxel
         /// voxels traversed, side voxels of exact ties included; with unknown voxels not blocking, only those of the
-        /// segment's part in the grid
+        /// segment's part in the grid grown by one voxel
         std::size_t cellsVisited{0};
     };
 }  // namespace errt

@@ -594,3 +594,29 @@ TEST(PlanningMap, RaysAndSegmentsWithEndsOutsideAgreeWithBruteForce)
         EXPECT_GT(blockedSegments, 10);
     }
 }
+
+TEST(PlanningMap, TiesOnTheGridsFaceStayInsideTheGrid)
+{
+    // Unknown voxels not blocking, 8 m grid at 1 m. (3, 1) -> (0, 4) ends on the grid's face x = 0 at a voxel corner:
+    // the last tie, at t = 1, stepped to (-1, 4, 4) and read the voxel array at its wrapped index, which is voxel
+    // (7, 3, 4): occupied, it blocked the ray there.
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {8, 8, 8}, false);
+    errt::test::setVoxel(*tree, 7, 3, 4, true);
+    const PlanningMap map(tree, box({0, 0, 0}, {8, 8, 8}), opts(0.1, 0.0, false));
+    EXPECT_FALSE(map.castRay({3, 1, 4.5}, {0, 4, 4.5}, false).blocked);
+    EXPECT_FALSE(map.castRay({1, 0.5, 3}, {4, 0.5, 0}, false).blocked);  // read below the array
+    EXPECT_TRUE(map.isSegmentFree({3, 1, 4.5}, {0.1, 3.9, 4.5}));
+    // The same line from outside the grid: cut at the face, the traversal started at that corner.
+    EXPECT_FALSE(map.castRay({3, 1, 4.5}, {-3, 7, 4.5}, false).blocked);
+
+    // A segment crossing the grid's face at a voxel edge touches the voxel beside the edge: cut exactly at the face,
+    // the traversal started past the tie and missed (0, 3, 4).
+    auto tree2 = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree2, {0, 0, 0}, {8, 8, 8}, false);
+    errt::test::setVoxel(*tree2, 0, 3, 4, true);
+    const PlanningMap edge(tree2, box({0, 0, 0}, {8, 8, 8}), opts(0.1, 0.0, false));
+    const auto hit = edge.castRay({-3, 1, 4.5}, {3, 7, 4.5}, false);
+    EXPECT_TRUE(hit.blocked);
+    EXPECT_EQ(hit.voxel, Vector3i(0, 3, 4));
+}

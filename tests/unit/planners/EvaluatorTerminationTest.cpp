@@ -75,10 +75,11 @@ TEST(ExplorationProblem, HonoursTheTerminationConditionInTheTreeAndInTheNmpcStag
     const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(*world.start());
     errt::ExplorationProblem problem;
 
-    // Tree: ten million iterations would take minutes; a 0.05 s budget ends the tree and still yields a plan.
+    // Tree: ten million iterations would take minutes; a 0.5 s budget ends the tree and still yields a plan. (With
+    // 0.05 s, a loaded machine spent the whole budget on the snapshot and the goals: no tree vertex, no plan.)
     errt::ExplorationProblem::Parameters p;
     p.iter = 10000000;
-    const auto t = problem.solve(known, world.bounds(), x0, p, ob::timedPlannerTerminationCondition(0.05));
+    const auto t = problem.solve(known, world.bounds(), x0, p, ob::timedPlannerTerminationCondition(0.5));
     EXPECT_EQ(t.outcome, errt::ExplorationProblem::Outcome::Selected) << t.message;
     EXPECT_LT(t.times.total, 5.0);  // generous: ignoring the condition takes minutes
 
