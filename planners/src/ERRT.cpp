@@ -118,11 +118,11 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed
     declareExplorationParam<double>("K_nu", &P::kNu, "0.:0.1:1000000.");
     declareVectorParam("Q_u", &P::qU, "0.:0.1:1000000.");
     declareVectorParam("Q_du", &P::qDu, "0.:0.1:1000000.");
-    declareExplorationParam<unsigned int>("iter", &P::iter, "1:1:100000000");
+    declareExplorationParam<unsigned int>("iter", &P::iter, "1:1:" + std::to_string(P::kMaxIterations));
     declareExplorationParam<double>("g_res", &P::gRes, "0.:0.05:10.");
     declareExplorationParam<double>("K_a", &P::kA, "0.:0.1:1000000.");
     declareExplorationParam<unsigned int>("n_p", &P::nP, "1:1:1000");
-    declareExplorationParam<unsigned int>("iterations", &P::iter, "1:1:100000000");
+    declareExplorationParam<unsigned int>("iterations", &P::iter, "1:1:" + std::to_string(P::kMaxIterations));
     declareExplorationParam<double>("interpolation_spacing", &P::interpolationSpacing, "0.01:0.01:100.");
     declareExplorationParam<double>("robot_radius", &P::robotRadius, "0.01:0.01:10.");
     declareExplorationParam<double>("goal_radius", &P::goalRadius, "0.01:0.01:100.");

@@ -16,7 +16,7 @@ void errt::cli::PlannerOptions::add(CLI::App &command, const std::string &iterat
                        ->transform(integerIn(std::size_t{1}, std::size_t{10000}));
     iterationsOption_ = command.add_option("--iterations", iterations_, iterationsHelp)
                             ->capture_default_str()
-                            ->transform(integerIn(1u, 100000000u));
+                            ->transform(integerIn(1u, ExplorationProblem::Parameters::kMaxIterations));
     seedOption_ = command.add_option("--seed", seed_, seedHelp)
                       ->capture_default_str()
                       ->transform(integerIn(std::uint64_t{1}, std::uint64_t{4294967295u}));

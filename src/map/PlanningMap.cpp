@@ -828,8 +828,8 @@ errt::RayHit errt::PlanningMap::castRay(const Eigen::Vector3d &from, const Eigen
         }
         u0 = c.u0;
         u1 = c.u1;
-        v0 = c.v0;
-        v1 = c.v1;
+        v0 = voxelOfGridUnits(u0);  // a moved end's voxel (an unmoved one's is unchanged)
+        v1 = voxelOfGridUnits(u1);
         last = c.last;
     }
     const std::uint8_t unknown = static_cast<std::uint8_t>(VoxelState::Unknown);
@@ -859,8 +859,7 @@ errt::PlanningMap::ClippedRay errt::PlanningMap::clipRay(const Eigen::Vector3d &
     ClippedRay c;
     c.u0 = u0;
     c.u1 = u1;
-    c.v0 = first;
-    c.v1 = c.last = last;
+    c.last = last;
     if (!u0.allFinite() || !u1.allFinite() || !(u1 - u0).allFinite())
     {
         c.outcome = ClippedRay::Blocked;
@@ -888,14 +887,9 @@ errt::PlanningMap::ClippedRay errt::PlanningMap::clipRay(const Eigen::Vector3d &
         // voxel; beyond 2^28 voxels from the grid it counts as stopped, as for a non-finite end.
         c.outcome = ClippedRay::Blocked;
     }
-    if (startMoved)
-        c.v0 = voxelOfGridUnits(c.u0);
     if (endMoved)
-    {
-        c.v1 = voxelOfGridUnits(c.u1);
         c.last =
             Eigen::Vector3i::Constant(kGridIndexLimit + 1);  // the moved end's voxel is not the segment's end voxel
-    }
     return c;
 }
 

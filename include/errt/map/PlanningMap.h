@@ -253,12 +253,12 @@ namespace errt
         {
             enum Outcome
             {
-                Traverse,  ///< traverse u0 -> u1 from voxel v0 to v1; `last` is the segment's end voxel (or none)
+                Traverse,  ///< traverse u0 -> u1; `last` is the segment's end voxel (or none, when u1 moved)
                 Free,      ///< nothing that can block is left
                 Blocked    ///< blocked at no voxel, as by a non-finite end
             } outcome{Traverse};
             Eigen::Vector3d u0, u1;
-            Eigen::Vector3i v0, v1, last;
+            Eigen::Vector3i last;
         };
         /** Cut the ray u0 -> u1 (grid units, end voxels @p first and @p last) to the part that can matter. */
         ClippedRay clipRay(const Eigen::Vector3d &u0, const Eigen::Vector3d &u1, const Eigen::Vector3i &first,
