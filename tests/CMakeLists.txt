@@ -119,6 +119,14 @@ foreach(case shards_merge outputs bad_shard unknown_planner bad_tuning)
   set_tests_properties(cli_bench_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 
+# The tuning file `errt explore` writes (tests/unit/cli), on the command-line tool's configuration sources.
+set(ERRT_CLI_DIR ${PROJECT_SOURCE_DIR}/src/cli)
+errt_add_test(test_cli_config unit/cli/TuningFileTest.cpp ${ERRT_CLI_DIR}/PlannerConfig.cpp
+  ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/MissionConfig.cpp ${ERRT_CLI_DIR}/CliError.cpp)
+target_include_directories(test_cli_config PRIVATE ${ERRT_CLI_DIR} ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_BINARY_DIR}/src/cli/generated)
+target_link_libraries(test_cli_config PRIVATE yaml-cpp)
+
 # bench
 # The exploration snapshots of `errt bench planning` (benchmarks/data), regenerated and compared, and
 # ExplorationProblem::buildSetup(), the problem every benchmarked planner runs on.

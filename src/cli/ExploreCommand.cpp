@@ -182,7 +182,8 @@ namespace
         std::cout << "90 %: " << figure(summary.timeTo90, "s") << ", " << figure(summary.distanceTo90, "m")
                   << "; 100 %: " << figure(summary.timeTo100, "s") << ", " << figure(summary.distanceTo100, "m")
                   << "\nresults in " << out
-                  << "/ (summary.json, coverage.csv, trajectory.csv, plans.csv, candidates.csv, map_topdown.csv, "
+                  << "/ (summary.json, tuning.yaml, coverage.csv, trajectory.csv, plans.csv, candidates.csv, "
+                     "map_topdown.csv, "
                      "final_map.bt"
                   << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
         if (!plotError.empty())

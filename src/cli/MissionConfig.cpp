@@ -5,7 +5,9 @@
 #include "PlannerConfig.h"
 #include "YamlFields.h"
 
+#include <cstdint>
 #include <limits>
+#include <ostream>
 
 void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions &options)
 {
@@ -37,7 +39,7 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
              if (!(degrees >= 0.0 && degrees <= 180.0))
                  throw CliError(yamlWhere(s, "max_in_flight_turn", n) + ": 'max_in_flight_turn' is " +
                                 detail::numberText(degrees) + " degrees; it must be in [0, 180] degrees");
-             o.maxInFlightTurn = degrees * 3.14159265358979323846 / 180.0;
+             o.maxInFlightTurn = yamlRadians(degrees);
          }},
         {"max_in_flight_lateral_speed", number("max_in_flight_lateral_speed", o.maxInFlightLateralSpeed)},
         {"max_failed_plans",
@@ -50,4 +52,35 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
     const std::string error = o.validate();
     if (!error.empty())
         throw CliError(s + ": " + error);
+}
+
+void errt::cli::writeMissionTuning(std::ostream &out, const MissionOptions &options)
+{
+    const auto number = [](double v) { return yamlNumberText(v); };
+    const MissionOptions &o = options;
+    // The mission seed is the `seed` key's value, when the key can hold it.
+    constexpr std::uint64_t kSeedKeyMax = 0xffffffffULL;
+    const bool seedFits = o.seed >= 1 && o.seed <= kSeedKeyMax;
+    ExplorationProblem::Parameters planner = o.planner;
+    planner.seed = seedFits ? o.seed : planner.seed;
+    writePlannerConfig(out, planner, seedFits);
+    if (!seedFits)
+        out << "# seed: the mission seed " << o.seed << " is outside the key's range [1, " << kSeedKeyMax
+            << "]: give it with --seed " << o.seed << "\n";
+    out << "mission:\n"
+        << "  speed: " << number(o.follower.speed) << "\n"
+        << "  replan_distance: " << number(o.replanDistance) << "\n"
+        << "  time_limit: " << number(o.timeLimit) << "\n"
+        << "  discovery_margin: " << number(o.discoveryMargin) << "\n"
+        << "  initial_known_radius: " << number(o.initialKnownRadius) << "\n"
+        << "  control_period: " << number(o.controlPeriod) << "\n"
+        << "  sensor_period: " << number(o.sensorPeriod) << "\n"
+        << "  max_in_flight_turn: " << number(yamlDegrees(o.maxInFlightTurn)) << "  # degrees\n"
+        << "  max_in_flight_lateral_speed: " << number(o.maxInFlightLateralSpeed) << "\n"
+        << "  max_failed_plans: " << o.maxFailedPlans << "\n"
+        << "  planning_charge: " << number(o.planningCharge) << "\n"
+        << "  position_noise: " << number(o.vehicle.positionNoise) << "\n"
+        << "  velocity_noise: " << number(o.vehicle.velocityNoise) << "\n"
+        << "  body_radius: " << number(o.vehicle.bodyRadius) << "\n"
+        << "  integration_step: " << number(o.vehicle.integrationStep) << "\n";
 }

@@ -2,6 +2,7 @@
 
 #include <errt/mission/MissionOptions.h>
 
+#include <iosfwd>
 #include <string>
 
 namespace errt::cli
@@ -17,4 +18,11 @@ namespace errt::cli
      * @throws CliError naming the file and the key.
      */
     void loadMissionTuning(const std::string &nameOrFile, MissionOptions &options);
+
+    /**
+     * @brief Write @p options as a tuning file that loadMissionTuning() reads back to the same options: every
+     * planner key (writePlannerConfig()), with `seed` the mission seed (a comment instead when it is outside the
+     * key's range [1, 2^32 - 1]), and every `mission:` key. Options no key sets keep their defaults either way.
+     */
+    void writeMissionTuning(std::ostream &out, const MissionOptions &options);
 }  // namespace errt::cli

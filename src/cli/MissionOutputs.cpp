@@ -2,6 +2,7 @@
 
 #include "CliError.h"
 #include "DataDirectories.h"
+#include "MissionConfig.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -143,6 +144,15 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
         const fs::path path = root / "summary.json";
         auto out = openFile(path);
         out << j.dump(2) << '\n';
+        closeFile(out, path);
+    }
+    {
+        // The tuning the mission ran with, flags and seed included: `--tuning DIR/tuning.yaml` on the same world
+        // and start flies the same mission.
+        const fs::path path = root / "tuning.yaml";
+        auto out = openFile(path);
+        out << "# The tuning this mission ran with (command-line flags and the mission seed included).\n";
+        writeMissionTuning(out, mission.options());
         closeFile(out, path);
     }
     {

@@ -18,7 +18,8 @@ namespace errt::cli
 
     /**
      * @brief Write a finished mission's files into @p dir (created if needed): summary.json, coverage.csv,
-     * trajectory.csv, plans.csv, candidates.csv, map_topdown.csv and final_map.bt. @p extra is merged into
+     * trajectory.csv, plans.csv, candidates.csv, map_topdown.csv, final_map.bt and tuning.yaml (the mission's
+     * options as a tuning file, writeMissionTuning()). @p extra is merged into
      * summary.json (world, planner, tuning, seed, ...).
      * @throws CliError when a file cannot be written.
      */

@@ -11,14 +11,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <ostream>
 #include <sstream>
 
 namespace
 {
     using errt::cli::CliError;
     using Parameters = errt::ExplorationProblem::Parameters;
-
-    constexpr double kPi = 3.14159265358979323846;
 
     using Handler = std::function<void(const YAML::Node &)>;
 }  // namespace
@@ -43,7 +42,7 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
     std::map<std::string, Handler> handlers{
         {"n_goal", [&](const YAML::Node &n) { p.nGoal = yamlInteger(s, "n_goal", n, 1u << 30, 1); }},
         {"r_s", [&](const YAML::Node &n) { p.rS = yamlNumber(s, "r_s", n); }},
-        {"theta_s", [&](const YAML::Node &n) { p.thetaS = yamlNumber(s, "theta_s", n) * kPi / 180.0; }},
+        {"theta_s", [&](const YAML::Node &n) { p.thetaS = yamlRadians(yamlNumber(s, "theta_s", n)); }},
         {"l_s", [&](const YAML::Node &n) { p.lS = yamlNumber(s, "l_s", n); }},
         {"K_d", [&](const YAML::Node &n) { p.kD = yamlNumber(s, "K_d", n); }},
         {"K_nu", [&](const YAML::Node &n) { p.kNu = yamlNumber(s, "K_nu", n); }},
@@ -145,4 +144,37 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
         throw CliError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
     }
     return parsePlannerConfig(node, source, parameters, sections);
+}
+
+void errt::cli::writePlannerConfig(std::ostream &out, const ExplorationProblem::Parameters &parameters, bool withSeed)
+{
+    const auto number = [](double v) { return yamlNumberText(v); };
+    const auto vector = [&](const Eigen::Vector3d &v) {
+        return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+    };
+    const auto boolean = [](bool b) { return b ? "true" : "false"; };
+    const Parameters &p = parameters;
+    out << "n_goal: " << p.nGoal << "\n"
+        << "r_s: " << number(p.rS) << "\n"
+        << "theta_s: " << number(yamlDegrees(p.thetaS)) << "  # degrees\n"
+        << "l_s: " << number(p.lS) << "\n"
+        << "K_d: " << number(p.kD) << "\n"
+        << "K_nu: " << number(p.kNu) << "\n"
+        << "K_a: " << number(p.kA) << "\n"
+        << "Q_u: " << vector(p.qU) << "\n"
+        << "Q_du: " << vector(p.qDu) << "\n"
+        << "iter: " << p.iter << "\n"
+        << "g_res: " << number(p.gRes) << "\n"
+        << "n_p: " << p.nP << "\n"
+        << "range: " << number(p.range) << "\n"
+        << "goal_radius: " << number(p.goalRadius) << "\n"
+        << "interpolation_spacing: " << number(p.interpolationSpacing) << "\n"
+        << "robot_radius: " << number(p.robotRadius) << "\n";
+    if (withSeed)
+        out << "seed: " << p.seed << "\n";
+    out << "pruning: " << boolean(p.pruning) << "\n"
+        << "local_box: " << boolean(p.localBox) << "\n"
+        << "local_box_half_extent: " << vector(p.localBoxHalfExtent) << "\n"
+        << "min_goal_distance: " << number(p.minGoalDistance) << "\n"
+        << "planner: " << toString(p.planner) << "\n";
 }

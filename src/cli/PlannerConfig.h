@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -40,4 +41,11 @@ namespace errt::cli
     std::map<std::string, YAML::Node> loadPlannerConfig(const std::string &nameOrFile,
                                                         ExplorationProblem::Parameters &parameters,
                                                         const std::vector<std::string> &sections = {});
+
+    /**
+     * @brief Write @p parameters to @p out as the YAML keys parsePlannerConfig() reads, one per line: every key,
+     * numbers in the shortest form that reads back exactly, theta_s in degrees. Parsing the text gives @p parameters
+     * again. @p withSeed false leaves out the `seed` key (its value is then the caller's to state).
+     */
+    void writePlannerConfig(std::ostream &out, const ExplorationProblem::Parameters &parameters, bool withSeed = true);
 }  // namespace errt::cli

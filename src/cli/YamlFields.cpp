@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -143,6 +144,50 @@ Eigen::VectorXd errt::cli::yamlVector(const std::string &source, const std::stri
     for (std::size_t i = 0; i < size; ++i)
         v[static_cast<Eigen::Index>(i)] = yamlNumber(source, key + "[" + std::to_string(i) + "]", node[i]);
     return v;
+}
+
+double errt::cli::yamlRadians(double degrees)
+{
+    return degrees * 3.14159265358979323846 / 180.0;
+}
+
+double errt::cli::yamlDegrees(double radians)
+{
+    const double product = radians * 180.0 / 3.14159265358979323846;
+    // Two roundings each way: the nearest double to the product need not map back to radians, and several
+    // neighbours may. Of those that do, the one with the shortest text (60, not 59.99999999999999).
+    std::vector<double> candidates;
+    double below = product, above = product;
+    for (int step = 0; step <= 8; ++step)
+    {
+        candidates.push_back(below);
+        candidates.push_back(above);
+        below = std::nextafter(below, -std::numeric_limits<double>::infinity());
+        above = std::nextafter(above, std::numeric_limits<double>::infinity());
+    }
+    for (int digits = 1; digits <= 17; ++digits)
+    {
+        std::ostringstream rounded;
+        rounded.precision(digits);
+        rounded << product;
+        candidates.push_back(std::stod(rounded.str()));
+    }
+    double best = product;
+    std::size_t bestLength = std::numeric_limits<std::size_t>::max();
+    for (const double c : candidates)
+        if (yamlRadians(c) == radians && yamlNumberText(c).size() < bestLength)
+        {
+            best = c;
+            bestLength = yamlNumberText(c).size();
+        }
+    return best;
+}
+
+std::string errt::cli::yamlNumberText(double v)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
 }
 
 std::string errt::cli::yamlChoice(const std::string &source, const std::string &key, const YAML::Node &node,

@@ -30,6 +30,16 @@ namespace errt::cli
     /** @brief A list of exactly @p size numbers, else CliError naming @p key. */
     Eigen::VectorXd yamlVector(const std::string &source, const std::string &key, const YAML::Node &node,
                                std::size_t size);
+    /** @brief The radians of an angle key given in @p degrees (theta_s, max_in_flight_turn): degrees * pi / 180. */
+    double yamlRadians(double degrees);
+    /**
+     * @brief The degrees to write for the angle @p radians: of the numbers within 8 ulps of radians * 180 / pi and
+     * its roundings to 1-17 digits, the shortest that yamlRadians() maps back to exactly @p radians (always found
+     * for an angle a file gave, yamlRadians() of its degrees); else the product, which maps back within an ulp.
+     */
+    double yamlDegrees(double radians);
+    /** @brief @p v in the shortest decimal form that reads back as exactly @p v (e.g. 0.1, 1e-07, 1500). */
+    std::string yamlNumberText(double v);
     /** @brief One of the strings @p allowed, else CliError naming @p key and listing them. */
     std::string yamlChoice(const std::string &source, const std::string &key, const YAML::Node &node,
                            const std::vector<std::string> &allowed);
