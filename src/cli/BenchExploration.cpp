@@ -978,7 +978,8 @@ void errt::cli::registerBenchExplorationCommand(CLI::App &bench)
     cmd->add_option("--worlds", args->worlds, "Comma-separated worlds: cave (built-in) or OctoMap / mesh files")
         ->delimiter(',')
         ->capture_default_str();
-    cmd->add_option("--seed-base", args->seedBase, "Seed of the first run (seeds S .. S + runs - 1)")
+    cmd->add_option("--seed-base", args->seedBase,
+                    "Seed of the first run (seeds S .. S + runs - 1; a tuning file's seed key is not used)")
         ->transform(errt::cli::integerIn(std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max(), false))
         ->capture_default_str();
     cmd->add_option("--shard", args->shard,
