@@ -14,6 +14,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -56,6 +57,43 @@ namespace
         if (values.size() == 3)
             return Eigen::Vector3d(values[0], values[1], values[2]);
         throw std::invalid_argument("parameter '" + name + "' needs 3 numbers or one, got '" + text + "'");
+    }
+
+    /** The accepted interval of one of RRT*'s own parameters, and whether it is a switch or a whole number. */
+    struct InheritedRange
+    {
+        enum class Kind
+        {
+            Switch,
+            Whole,
+            Real
+        } kind;
+        double low, high;
+        const char *suggestion;
+    };
+
+    /**
+     * RRT*'s parameters as ERRT accepts them. OMPL's own conversion takes any text as a switch that is on, wraps
+     * -1 to 4294967295, and lets "nan" or "abc" for a real number escape setParam() as std::runtime_error.
+     */
+    InheritedRange inheritedRange(const std::string &name, const std::string &suggestion)
+    {
+        using Kind = InheritedRange::Kind;
+        constexpr double kWholeMax = 4294967295.0;
+        if (name == "range")  // 0: RRT*'s automatic range; else ExplorationParameters' interval
+            return {Kind::Real, 0.0, 1000.0, "0.:0.01:1000."};
+        if (name == "goal_bias")
+            return {Kind::Real, 0.0, 1.0, "0.:.05:1."};
+        if (name == "prune_threshold")
+            return {Kind::Real, 0.0, 1.0, "0.:.01:1."};
+        if (name == "rewire_factor")  // below 1 RRT* loses asymptotic optimality
+            return {Kind::Real, 1.0, 100.0, "1.:0.01:100."};
+        if (name == "number_sampling_attempts" || name == "ordering_batch_size")
+            return {Kind::Whole, 1.0, kWholeMax, "1:1:4294967295"};
+        if (suggestion == "0,1")
+            return {Kind::Switch, 0.0, 1.0, "0,1"};
+        // A parameter of a later OMPL: a finite real number, its suggestion kept.
+        return {Kind::Real, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), nullptr};
     }
 }  // namespace
 
@@ -103,9 +141,47 @@ void errt::ERRT::declareVectorParam(const std::string &name, Eigen::Vector3d Exp
     params_[name].setRangeSuggestion(range);
 }
 
+void errt::ERRT::readInheritedParamsStrictly()
+{
+    using Kind = InheritedRange::Kind;
+    const std::map<std::string, ob::GenericParamPtr> inherited = params_.getParams();
+    for (const auto &[name, original] : inherited)
+    {
+        const InheritedRange r = inheritedRange(name, original->getRangeSuggestion());
+        const auto set = [name, original, r](const std::string &text) {
+            std::string value;
+            if (r.kind == Kind::Switch)
+                value = detail::parameterText(detail::parseParameter<bool>(name, text));
+            else
+            {
+                const double v = r.kind == Kind::Whole
+                                     ? static_cast<double>(detail::parseParameter<std::uint64_t>(name, text))
+                                     : detail::parseParameter<double>(name, text);
+                if (!(v >= r.low && v <= r.high) || (name == "range" && v > 0.0 && v < 0.01))
+                    throw std::invalid_argument(
+                        "ERRT: parameter '" + name + "' is " + detail::parameterText(v) + "; it must be " +
+                        (name == "range" ? std::string("0 (automatic) or in [0.01, 1000]")
+                         : r.low == -std::numeric_limits<double>::max()
+                             ? std::string("a finite number")
+                             : "in [" + detail::parameterText(r.low) + ", " + detail::parameterText(r.high) + "]"));
+                value = r.kind == Kind::Whole ? detail::parameterText(static_cast<std::uint64_t>(v))
+                                              : detail::parameterText(v);
+            }
+            if (!original->setValue(value))
+                throw std::invalid_argument("parameter '" + name + "': RRT* refused '" + value + "'");
+        };
+        const std::string suggestion = r.suggestion != nullptr ? r.suggestion : original->getRangeSuggestion();
+        params_.remove(name);
+        params_.declareParam<std::string>(name, set, [original] { return original->getValue(); });
+        params_[name].setRangeSuggestion(suggestion);
+    }
+}
+
 errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed_(rng_.getLocalSeed())
 {
     setName("ERRT");
+    // RRT*'s own parameters (range, goal_bias, rewire_factor, use_k_nearest, ...), read as strictly as ERRT's.
+    readInheritedParamsStrictly();
     bestCostProgress_.store(std::numeric_limits<double>::quiet_NaN());
     gainProgress_.store(std::numeric_limits<double>::quiet_NaN());
     using P = ExplorationParameters;

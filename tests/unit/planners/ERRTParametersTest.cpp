@@ -114,29 +114,82 @@ TEST(ERRTParameters, DeclaredRangesAreExactlyTheAcceptedIntervals)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // the rejected sets below warn
     errt::ERRT planner(space3());
     std::size_t checked = 0;
-    for (const auto *names : {&kTableI, &kPractical})
-        for (const std::string &name : *names)
-        {
-            if (name == "range")
-                continue;  // RRT*'s own parameter (0 = automatic)
-            const std::string range = planner.params()[name].getRangeSuggestion();
-            if (range == "0,1")
-                continue;  // booleans
-            double lo = 0.0, step = 0.0, hi = 0.0;
-            char c1 = 0, c2 = 0;
-            std::istringstream in(range);
-            ASSERT_TRUE(in >> lo >> c1 >> step >> c2 >> hi) << name << ": " << range;
-            const std::string before = planner.params()[name].getValue();
-            EXPECT_TRUE(planner.params().setParam(name, format(lo))) << name << " = " << lo;
-            EXPECT_TRUE(planner.params().setParam(name, format(hi))) << name << " = " << hi;
-            EXPECT_FALSE(planner.params().setParam(name, format(hi + step))) << name << " = " << hi + step;
-            EXPECT_FALSE(planner.params().setParam(name, format(lo - step))) << name << " = " << lo - step;
-            EXPECT_TRUE(planner.params().setParam(name, before)) << name;
-            EXPECT_EQ(planner.params()[name].getValue(), before) << name;
-            ++checked;
-        }
+    std::vector<std::string> names;
+    planner.params().getParamNames(names);  // ERRT's and RRT*'s own
+    for (const std::string &name : names)
+    {
+        const std::string range = planner.params()[name].getRangeSuggestion();
+        if (range == "0,1")
+            continue;  // booleans
+        double lo = 0.0, step = 0.0, hi = 0.0;
+        char c1 = 0, c2 = 0;
+        std::istringstream in(range);
+        ASSERT_TRUE(in >> lo >> c1 >> step >> c2 >> hi) << name << ": " << range;
+        const std::string before = planner.params()[name].getValue();
+        EXPECT_TRUE(planner.params().setParam(name, format(lo))) << name << " = " << lo;
+        EXPECT_TRUE(planner.params().setParam(name, format(hi))) << name << " = " << hi;
+        EXPECT_FALSE(planner.params().setParam(name, format(hi + step))) << name << " = " << hi + step;
+        EXPECT_FALSE(planner.params().setParam(name, format(lo - step))) << name << " = " << lo - step;
+        EXPECT_TRUE(planner.params().setParam(name, before)) << name;
+        EXPECT_EQ(planner.params()[name].getValue(), before) << name;
+        ++checked;
+    }
     ompl::msg::setLogLevel(level);
-    EXPECT_EQ(checked, kTableI.size() + kPractical.size() - 3);  // range, pruning, local_box
+    // Every Table I and practical parameter but the switches pruning and local_box, and RRT*'s range, goal_bias,
+    // rewire_factor, prune_threshold, number_sampling_attempts and ordering_batch_size.
+    EXPECT_EQ(checked, kTableI.size() + kPractical.size() - 2 + 5);
+}
+
+TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
+{
+    // OMPL's conversion took any text as a switch that is on, wrapped -1 to 4294967295, accepted a goal bias of 5,
+    // and let "nan" or "abc" for a real number escape setParam() as std::runtime_error (a crash when uncaught).
+    errt::ERRT planner(space3());
+    errt::test::OmplLogCapture capture;
+    const std::map<std::string, std::vector<std::string>> bad{
+        {"use_k_nearest", {"off", "on", "2", "-1", "nan", "abc", ""}},
+        {"delay_collision_checking", {"off", "2", ""}},
+        {"goal_bias", {"nan", "inf", "-0.1", "1.5", "abc", "0.5x", "1e400"}},
+        {"range", {"nan", "-1", "1000.5", "0.005", "abc"}},
+        {"rewire_factor", {"0.5", "nan", "101"}},
+        {"prune_threshold", {"-3", "nan", "1.01"}},
+        {"number_sampling_attempts", {"-1", "0", "1.5", "4294967296", "abc"}},
+        {"ordering_batch_size", {"0", "-1"}}};
+    for (const auto &[name, values] : bad)
+    {
+        ASSERT_TRUE(planner.params().hasParam(name)) << name;
+        const std::string before = planner.params()[name].getValue();
+        for (const std::string &value : values)
+        {
+            bool set = true;
+            EXPECT_NO_THROW(set = planner.params().setParam(name, value)) << name << " = '" << value << "'";
+            EXPECT_FALSE(set) << name << " = '" << value << "'";
+            EXPECT_EQ(planner.params()[name].getValue(), before) << name << " = '" << value << "'";
+        }
+    }
+    EXPECT_NE(capture.text().find("ERRT: parameter 'goal_bias' is 1.5; it must be in [0, 1]"), std::string::npos)
+        << capture.text();
+    EXPECT_NE(capture.text().find("parameter 'range' is 0.005; it must be 0 (automatic) or in [0.01, 1000]"),
+              std::string::npos)
+        << capture.text();
+    EXPECT_NE(capture.text().find("parameter 'use_k_nearest': 'off' is not 0, 1, true or false"), std::string::npos)
+        << capture.text();
+
+    // Good values reach RRT*.
+    EXPECT_TRUE(planner.params().setParam("goal_bias", "0.2"));
+    EXPECT_EQ(planner.getGoalBias(), 0.2);
+    EXPECT_TRUE(planner.params().setParam("use_k_nearest", "false"));
+    EXPECT_FALSE(planner.getKNearest());
+    EXPECT_EQ(planner.params()["use_k_nearest"].getValue(), "0");
+    EXPECT_TRUE(planner.params().setParam("range", "2.5"));
+    EXPECT_EQ(planner.getRange(), 2.5);
+    EXPECT_EQ(planner.getExplorationParameters().range, 2.5);
+    EXPECT_TRUE(planner.params().setParam("range", "0"));  // RRT*'s automatic range
+    EXPECT_EQ(planner.getRange(), 0.0);
+    EXPECT_TRUE(planner.params().setParam("rewire_factor", " +1.5 "));
+    EXPECT_EQ(planner.getRewireFactor(), 1.5);
+    EXPECT_TRUE(planner.params().setParam("number_sampling_attempts", "1"));
+    EXPECT_EQ(planner.getNumSamplingAttempts(), 1u);
 }
 
 TEST(ERRTParameters, OutOfRangeIsRejectedWithAMessageNamingTheParameter)

@@ -31,7 +31,9 @@ namespace errt
      * declared OMPL parameter under its paper name (`n_goal`, `r_s`, `theta_s` [rad], `l_s`, `K_d`, `K_nu`, `K_a`,
      * `Q_u`, `Q_du` ("a b c" or one number), `iter` (alias `iterations`), `g_res`, `n_p`, `robot_radius`,
      * `goal_radius`, `interpolation_spacing`, `seed`, `pruning`, `local_box`, `local_box_half_extent`,
-     * `min_goal_distance`) with its validation interval as range suggestion; `range` is RRT*'s own. The tree
+     * `min_goal_distance`) with its validation interval as range suggestion. RRT*'s own parameters (`range`,
+     * `goal_bias`, `rewire_factor`, `use_k_nearest`, ...) are read as strictly, with their accepted intervals as
+     * range suggestions (`range`: 0, RRT*'s automatic range, or [0.01, 1000]; docs/planner.md). The tree
      * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
      * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
      * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
@@ -184,6 +186,8 @@ namespace errt
         void evaluateWithObjective(std::vector<Candidate> &candidates,
                                    const ompl::base::PlannerTerminationCondition &ptc) const;
         void updateExploration(const std::function<void(ExplorationParameters &)> &change);
+        /** Re-declares RRT*'s parameters with ERRT's strict reading and their accepted intervals. */
+        void readInheritedParamsStrictly();
         template <typename T>
         void declareExplorationParam(const std::string &name, T ExplorationParameters::*member,
                                      const std::string &range, std::function<void(T)> afterSet = {});
