@@ -586,6 +586,29 @@ namespace
             throw CliError("cannot create the output folder " + dir + ": " + ec.message());
     }
 
+    /**
+     * Removes what an earlier sweep wrote into @p dir and this one may not write again: summary.md and the figures
+     * (a failed or figure-less sweep must not leave another sweep's report next to its runs.csv), and with
+     * @p runsFolder the per-run folders of --keep-runs.
+     */
+    void removeEarlierReport(const std::string &dir, bool runsFolder)
+    {
+        std::error_code ignored;
+        fs::remove(fs::path(dir) / "summary.md", ignored);
+        if (runsFolder)
+            fs::remove_all(fs::path(dir) / "runs", ignored);
+        std::vector<fs::path> figures;
+        for (const auto &entry : fs::directory_iterator(dir, ignored))
+        {
+            const std::string name = entry.path().filename().string();
+            if (entry.path().extension() == ".png" &&
+                (name.rfind("boxplots_", 0) == 0 || name.rfind("coverage_", 0) == 0))
+                figures.push_back(entry.path());
+        }
+        for (const auto &figure : figures)
+            fs::remove(figure, ignored);
+    }
+
     /** summary.md and the figures from the rows; returns a line naming what was written. */
     std::string writeReport(const std::string &dir, const Sweep &sweep, const CsvTable &runs, bool plots)
     {
@@ -714,6 +737,15 @@ namespace
         std::vector<errt::World> worlds;
         for (const auto &world : sweep.worlds)
             worlds.push_back(errt::cli::loadWorld(world, 0.0, std::nullopt));
+        // What each mission's constructor checks (start, g_res against the world, ...), for every tuning and world,
+        // so that a bad pair fails now and not hours into the sweep.
+        for (std::size_t t = 0; t < tuned.size(); ++t)
+            for (std::size_t w = 0; w < worlds.size(); ++w)
+            {
+                const std::string error = errt::ExplorationMission::check(worlds[w], tuned[t]);
+                require(error.empty(),
+                        "--tunings " + sweep.tunings[t] + " on --worlds " + sweep.worlds[w] + ": " + error);
+            }
 
         std::vector<Run> selected;
         for (std::size_t i = 0; i < sweep.size(); ++i)
@@ -721,6 +753,7 @@ namespace
                 selected.push_back(sweep.run(i));
 
         createFolder(args.out);
+        removeEarlierReport(args.out, true);
         const fs::path root(args.out);
         {
             nlohmann::json bench;
@@ -915,6 +948,7 @@ namespace
         }
 
         createFolder(args.out);
+        removeEarlierReport(args.out, false);  // the runs/ of an input folder stay
         const fs::path root(args.out);
         CsvTable table;
         table.header = runsHeader();

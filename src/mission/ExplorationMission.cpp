@@ -64,33 +64,46 @@ namespace
     }
 }  // namespace
 
+std::string errt::ExplorationMission::check(const World &world, const MissionOptions &options)
+{
+    const std::string error = options.validate();
+    if (!error.empty())
+        return error;
+    if (!options.start && !world.start())
+        return "ExplorationMission: no start: the world has none and MissionOptions::start is empty";
+    const Eigen::Vector3d start = options.start ? *options.start : *world.start();
+    if (!world.bounds().contains(start))
+    {
+        std::ostringstream out;
+        out << "ExplorationMission: the start (" << start.transpose() << ") is outside the world";
+        return out.str();
+    }
+    const auto &p = options.planner;
+    if (p.gRes != 0.0 && PlanningMap::poolFactor(p.gRes, world.resolution()) == 0)
+        return "ExplorationMission: parameter 'g_res' is " + detail::numberText(p.gRes) +
+               "; it must be 0 (the world's resolution) or a positive integer multiple of the world's resolution " +
+               detail::numberText(world.resolution());
+    PlanningMap::Options mapOptions;
+    mapOptions.robotRadius = p.robotRadius;
+    mapOptions.unknownIsObstacle = true;  // outside the world is solid
+    if (!PlanningMap(world.tree(), world.bounds(), mapOptions).isSphereFree(start))
+        return "ExplorationMission: the robot sphere of radius " + detail::numberText(p.robotRadius) +
+               " at the start " + detail::pointText(start) + " is not free in the ground truth";
+    return {};
+}
+
 errt::ExplorationMission::ExplorationMission(const World &world, const MissionOptions &options)
     : world_(world), options_(options)
 {
-    const std::string error = options_.validate();
+    // Checked here, not at the first planning call (after the discoverable set and the output folder were made).
+    const std::string error = check(world_, options_);
     if (!error.empty())
         throw Exception(error);
-    if (options_.start)
-        start_ = *options_.start;
-    else if (world_.start())
-        start_ = *world_.start();
-    else
-        throw Exception("ExplorationMission: no start: the world has none and MissionOptions::start is empty");
-    if (!world_.bounds().contains(start_))
-    {
-        std::ostringstream out;
-        out << "ExplorationMission: the start (" << start_.transpose() << ") is outside the world";
-        throw Exception(out.str());
-    }
+    start_ = options_.start ? *options_.start : *world_.start();
     const auto &p = options_.planner;
-    // Checked here, not at the first planning call (after the discoverable set and the output folder were made).
-    if (p.gRes != 0.0 && PlanningMap::poolFactor(p.gRes, world_.resolution()) == 0)
-        throw Exception("ExplorationMission: parameter 'g_res' is " + detail::numberText(p.gRes) +
-                        "; it must be 0 (the world's resolution) or a positive integer multiple of the world's "
-                        "resolution " +
-                        detail::numberText(world_.resolution()));
-    LidarModel discoverySensor(p.rS + options_.discoveryMargin, p.thetaS, p.lS);
-    discoverable_ = std::make_shared<const DiscoverableSpace>(world_, discoverySensor, start_, p.robotRadius);
+    const auto discoverySensor = std::make_shared<const LidarModel>(p.rS + options_.discoveryMargin, p.thetaS, p.lS);
+    discoverable_ = std::make_shared<const DiscoverableSpace>(world_, *discoverySensor, start_, p.robotRadius);
+    discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);
 }
 
 errt::ExplorationMission::~ExplorationMission() = default;
@@ -102,7 +115,7 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
     const auto model = std::make_shared<const UavModel>();
     const auto discoverySensor =
         std::make_shared<const LidarModel>(params.rS + options_.discoveryMargin, params.thetaS, params.lS);
-    discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);
+    discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);  // nothing known
     log_ = MissionLog();
 
     MissionSummary summary;

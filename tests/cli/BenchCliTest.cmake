@@ -90,6 +90,19 @@ elseif(CASE STREQUAL "outputs")
     file(READ "${WORK}/o/${f}" magic LIMIT 4 HEX)
     expect_match("${magic}" "^89504e47")
   endforeach()
+  if(NOT EXISTS "${WORK}/o/runs/errt-mission_fast-two_rooms-seed1/tuning.yaml")
+    message(FATAL_ERROR "missing the run's tuning.yaml")
+  endif()
+  # A second sweep into the same folder leaves nothing of the first: with --no-plots and without --keep-runs,
+  # the first one's figures, report and run folders are gone (the report is this sweep's).
+  run(ok bench exploration --runs 1 --seed-base 5 ${SWEEP} --no-plots --out "${WORK}/o")
+  foreach(f boxplots_two_rooms.png coverage_two_rooms.png runs)
+    if(EXISTS "${WORK}/o/${f}")
+      message(FATAL_ERROR "${f} of the earlier sweep is still there")
+    endif()
+  endforeach()
+  file(READ "${WORK}/o/summary.md" summary)
+  expect_match("${summary}" "seeds 5 to 5")
 elseif(CASE STREQUAL "bad_shard")
   foreach(shard 0/2 3/2 x 1/0 2)
     run("--shard '${shard}': expected I/N" bench exploration ${SWEEP} --shard ${shard} --out "${WORK}/x")
@@ -102,6 +115,16 @@ elseif(CASE STREQUAL "unknown_planner")
 elseif(CASE STREQUAL "bad_tuning")
   run(".*no_such_tuning" bench exploration --worlds "${DATA}/two_rooms.bt" --tunings greedy,no_such_tuning
       --out "${WORK}/x")
+  # A tuning that a mission of the sweep refuses (g_res no multiple of the world's resolution) fails before the
+  # first run, not at its own first run after the others.
+  file(READ "${DATA}/mission_fast.yaml" fast)
+  file(WRITE "${WORK}/gres.yaml" "${fast}g_res: 0.7\n")
+  run(".*--tunings .*gres.yaml on --worlds .*two_rooms.bt: ExplorationMission: parameter 'g_res' is 0.7" bench
+      exploration --worlds "${DATA}/two_rooms.bt" --tunings "${DATA}/mission_fast.yaml,${WORK}/gres.yaml"
+      --planning-charge 0.1 --quiet --out "${WORK}/y")
+  if(EXISTS "${WORK}/y")
+    message(FATAL_ERROR "a tuning the missions refuse still created the output folder")
+  endif()
 else()
   message(FATAL_ERROR "unknown case ${CASE}")
 endif()

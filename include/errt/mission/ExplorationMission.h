@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace errt
 {
@@ -47,6 +48,11 @@ namespace errt
          * options.start nor world.start()), or a start outside the world or where the robot does not fit.
          */
         ExplorationMission(const World &world, const MissionOptions &options);
+        /**
+         * @brief Empty when the constructor accepts @p world and @p options, else its message: the checks of the
+         * constructor without computing the discoverable set (cheap; e.g. for a sweep before its first mission).
+         */
+        static std::string check(const World &world, const MissionOptions &options);
         ~ExplorationMission();
 
         /** @brief Run the mission to its end; @p progress (optional) is called after every planning call. */
@@ -62,7 +68,7 @@ namespace errt
         const MissionLog &log() const { return log_; }
         /** @brief The discoverable voxels of this world from this start (coverage's denominator). */
         const DiscoverableSpace &discoverable() const { return *discoverable_; }
-        /** @brief The discovery simulator (its knownMap() is the final map after run()). */
+        /** @brief The discovery simulator: nothing known before run(), its knownMap() is the final map after it. */
         const DiscoverySimulator &discovery() const { return *discovery_; }
 
     private:

@@ -172,12 +172,28 @@ TEST(ExplorationMission, StopsAtTheTimeLimit)
     EXPECT_TRUE(std::isnan(s.timeTo100));
 }
 
+TEST(ExplorationMission, TheDiscoveryIsThereBeforeTheFirstRun)
+{
+    // discovery() dereferenced a null pointer before run().
+    const errt::World world = twoRooms();
+    errt::ExplorationMission mission(world, fastOptions());
+    EXPECT_EQ(mission.discovery().knownCount(), 0u);
+    EXPECT_EQ(mission.discovery().coverage(), 0.0);
+    mission.run();
+    EXPECT_GT(mission.discovery().knownCount(), 0u);
+}
+
 TEST(ExplorationMission, BadInputIsAClearError)
 {
     const errt::World world = twoRooms();
     errt::MissionOptions o = fastOptions();
     o.start = Eigen::Vector3d(0.5, 0.5, 0.5);  // in the rock
     EXPECT_THROW(errt::ExplorationMission(world, o), errt::Exception);
+    // check() gives the constructor's message without building anything.
+    EXPECT_NE(errt::ExplorationMission::check(world, o).find("at the start (0.5, 0.5, 0.5) is not free"),
+              std::string::npos)
+        << errt::ExplorationMission::check(world, o);
+    EXPECT_EQ(errt::ExplorationMission::check(world, fastOptions()), "");
     o.start = Eigen::Vector3d(40.0, 2.5, 1.5);  // outside the world
     try
     {
