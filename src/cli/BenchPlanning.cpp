@@ -252,18 +252,18 @@ namespace
         out << "  " << std::left << std::setw(22) << "planner" << std::right << std::setw(8) << "solved"
             << std::setw(11) << "time_s" << std::setw(10) << "length" << std::setw(9) << "gain" << std::setw(11)
             << "actuation" << std::setw(11) << "total"
-            << "   (medians over solved runs)\n";
+            << "   (solved: an exact solution with a finite total cost; medians over those runs)\n";
         for (const auto &planner : exp.planners)
         {
             std::vector<double> time, length, gain, actuation, total;
             std::size_t solved = 0;
             for (const auto &run : planner.runs)
             {
-                time.push_back(number(run, "time REAL"));
                 const double t = number(run, "total cost REAL");
                 if (std::isnan(t))
                     continue;
                 ++solved;
+                time.push_back(number(run, "time REAL"));
                 length.push_back(number(run, "length REAL"));
                 gain.push_back(number(run, "information gain REAL"));
                 actuation.push_back(number(run, "actuation REAL"));
@@ -281,12 +281,25 @@ namespace
     void run(const BenchPlanningArgs &args)
     {
         errt::cli::require(args.runs >= 1, "--runs must be at least 1");
-        errt::cli::require(std::isfinite(args.timeLimit) && args.timeLimit > 0.0,
-                           "--time-limit must be a positive number of seconds");
+        // Above about 9.2e9 s OMPL's clock overflows and the runs stop at once (with wrong answers).
+        constexpr double kMaxTimeLimit = 1e6;
+        errt::cli::require(std::isfinite(args.timeLimit) && args.timeLimit > 0.0 && args.timeLimit <= kMaxTimeLimit,
+                           "--time-limit must be a positive number of seconds, at most 1e6");
         for (const std::string &p : args.planners)
             errt::cli::require(std::find(kPlanners.begin(), kPlanners.end(), p) != kPlanners.end(),
                                "--planners: unknown planner '" + p + "'; known: errt, rrtstar, nbvp, errt_nonmpc");
         errt::cli::require(!args.planners.empty(), "--planners: the list is empty");
+        // A name given twice would run twice under one name (and a snapshot's log be written over).
+        const auto requireDistinct = [](const std::vector<std::string> &names, const std::string &option) {
+            for (std::size_t i = 0; i < names.size(); ++i)
+                for (std::size_t j = 0; j < i; ++j)
+                    errt::cli::require(names[i] != names[j], option + ": '" + names[i] + "' is given twice");
+        };
+        requireDistinct(args.planners, "--planners");
+        requireDistinct(args.snapshots, "--snapshots");
+        // OMPL's global seed (the log's "random seed" line) from the run's seed; every random choice of a run is
+        // seeded in the pre-run event below.
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(args.plannerOptions.parameters().seed));
 
         errt::ExplorationProblem::Parameters parameters = args.plannerOptions.parameters();
         parameters.planner = errt::ExplorationPlanner::ERRT;
@@ -312,14 +325,9 @@ namespace
             chosen.push_back(*it);
         }
 
-        std::error_code ec;
-        fs::create_directories(args.out, ec);
-        errt::cli::require(!ec && fs::is_directory(args.out), "--out: cannot create directory '" + args.out + "'");
-
-        std::vector<std::string> logs;
         errt::ExplorationProblem problem;
-        for (const Snapshot &snapshot : chosen)
-        {
+        // The problem of one snapshot; a snapshot that cannot be read or holds no problem is an error.
+        const auto buildSetup = [&](const Snapshot &snapshot) {
             std::shared_ptr<const octomap::OcTree> tree;
             try
             {
@@ -331,10 +339,28 @@ namespace
             }
             errt::cli::require(snapshot.bounds.contains(snapshot.start),
                                "snapshot '" + snapshot.name + "': the start is outside its bounds");
-            const Eigen::VectorXd state = errt::ExplorationProblem::uavState(snapshot.start);
-            errt::ExplorationProblem::Setup setup = problem.buildSetup(tree, snapshot.bounds, state, parameters);
+            errt::ExplorationProblem::Setup setup = problem.buildSetup(
+                tree, snapshot.bounds, errt::ExplorationProblem::uavState(snapshot.start), parameters);
             if (!setup.ready)
                 throw errt::cli::CliError("snapshot '" + snapshot.name + "': " + setup.message);
+            return setup;
+        };
+        // Every snapshot is checked before the first run, so that a bad one does not end the benchmark midway.
+        for (const Snapshot &snapshot : chosen)
+            buildSetup(snapshot);
+
+        std::error_code ec;
+        fs::create_directories(args.out, ec);
+        errt::cli::require(!ec && fs::is_directory(args.out), "--out: cannot create directory '" + args.out + "'");
+        // An earlier benchmark's database must not sit next to this one's logs (--no-database, no tool, failure).
+        const std::string db = (fs::path(args.out) / "planning.db").string();
+        fs::remove(db, ec);
+
+        std::vector<std::string> logs;
+        for (const Snapshot &snapshot : chosen)
+        {
+            errt::ExplorationProblem::Setup setup = buildSetup(snapshot);
+            const Eigen::VectorXd state = errt::ExplorationProblem::uavState(snapshot.start);
             og::SimpleSetup &ss = *setup.simpleSetup;
             const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
 
@@ -348,6 +374,8 @@ namespace
             benchmark.addExperimentParameter("explored", "REAL", real(snapshot.explored));
             benchmark.addExperimentParameter("goals", "INTEGER", std::to_string(setup.goals.goals.size()));
             benchmark.addExperimentParameter("iterations", "INTEGER", std::to_string(parameters.iter));
+            // Run k of each planner uses seed base_seed + k ("seed" is a column of the database already).
+            benchmark.addExperimentParameter("base_seed", "INTEGER", std::to_string(parameters.seed));
             // Run k of every planner is seeded with seed + k by the pre-run event below (the space's samplers and the
             // planner's own random choices): the runs differ, and the benchmark repeats.
             const auto seed = static_cast<std::uint_fast32_t>(parameters.seed);
@@ -400,7 +428,12 @@ namespace
                     benchmark.addPlanner(planner);
                 }
                 else
-                    benchmark.addPlanner(std::make_shared<errt::NBVPlanner>(si, setup.visibility));
+                {
+                    // Seeded here too, so that the recorded `seed` parameter is the base seed, as ERRT's is.
+                    auto planner = std::make_shared<errt::NBVPlanner>(si, setup.visibility);
+                    planner->setSeed(seed);
+                    benchmark.addPlanner(planner);
+                }
             }
             const auto region = setup.goalRegion;
             const ob::StateSpacePtr space = si->getStateSpace();
@@ -477,9 +510,7 @@ namespace
                       << args.out << "\n";
             return;
         }
-        const std::string db = (fs::path(args.out) / "planning.db").string();
         const std::string toolLog = (fs::path(args.out) / "statistics.log").string();
-        fs::remove(db, ec);
         std::string command = shellQuoted(tool) + " -d " + shellQuoted(db);
         for (const std::string &log : logs)
             command += " " + shellQuoted(log);

@@ -100,6 +100,10 @@ if(CASE STREQUAL "log")
     message(FATAL_ERROR "no log ${log}; stdout:\n${OUT}")
   endif()
   expect_match("${OUT}" "log [^\n]*planning_cave30.log")
+  # The seed of the runs is in the log: the base seed, OMPL's global seed and the planners' seed parameters.
+  file(READ "${log}" header)
+  expect_match("${header}" "\nbase_seed INTEGER = 1\n")
+  expect_match("${header}" "\n1 is the random seed\n")
   set(SNAPSHOT cave30)
   parse_log("${log}" 1 ERRT RRTstar NBVP ERRTnoNMPC)
   # ERRT's progress properties are recorded (both ERRT entries: ERRT and ERRTnoNMPC).
@@ -206,6 +210,14 @@ elseif(CASE STREQUAL "bad_input")
       bench planning --snapshots cave99 --out "${WORK}/out")
   run("--planners: unknown planner 'prm'" bench planning --planners errt,prm --out "${WORK}/out")
   run("--time-limit must be a positive" bench planning --time-limit 0 --out "${WORK}/out")
+  # OMPL's clock overflows above about 9.2e9 s: the runs stopped at once and gave other paths.
+  run("--time-limit must be a positive number of seconds, at most 1e6" bench planning --time-limit 1e10
+      --out "${WORK}/out")
+  run("--planners: 'rrtstar' is given twice" bench planning --planners rrtstar,errt,rrtstar --out "${WORK}/out")
+  run("--snapshots: 'cave10' is given twice" bench planning --snapshots cave10,cave10 --out "${WORK}/out")
+  if(EXISTS "${WORK}/out")
+    message(FATAL_ERROR "bad input still created the output folder")
+  endif()
   run("--index: cannot read '.*nosuch.yaml'" bench planning --index "${WORK}/nosuch.yaml" --out "${WORK}/out")
   # An entry without a field: its line and the field, not yaml-cpp's "invalid node".
   file(WRITE "${WORK}/idx.yaml" "snapshots:\n  - name: a\n    file: a.bt\n    start: [1, 1, 1]\n"
