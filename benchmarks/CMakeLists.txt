@@ -8,11 +8,11 @@ add_executable(errt_micro_benchmarks
   NmpcBenchmarks.cpp
   PlannerScalingBenchmarks.cpp
   BaselineBenchmarks.cpp
+  BenchmarkMain.cpp
 )
 target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark benchmark::benchmark_main
-  yaml-cpp errt_build_options)
+target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark yaml-cpp errt_build_options)
 # The tuning rows of BM_ERRTCallVsRRTstar read the weights of the shipped presets.
 target_compile_definitions(errt_micro_benchmarks PRIVATE ERRT_PRESET_DIR="${PROJECT_SOURCE_DIR}/planners/config")
 

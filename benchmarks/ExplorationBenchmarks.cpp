@@ -6,6 +6,7 @@
 // Candidate paths are built like ERRT's: an RRT grown from the start in known free space, 40 of its vertices
 // taken as goals, the root-to-goal branches interpolated every 0.75 m per segment (as
 // InformationGainObjective::pathPoints does), so that they share prefixes exactly as tree branches do.
+#include "BenchmarkStatistics.h"
 #include "BenchmarkWorlds.h"
 
 #include <errt/exploration/GoalGenerator.h>
@@ -30,11 +31,7 @@
 
 namespace
 {
-    double medianOf(std::vector<double> v)
-    {
-        std::sort(v.begin(), v.end());
-        return v.empty() ? 0.0 : v[v.size() / 2];
-    }
+    using errt::bench::median;
 
     constexpr double kRobotRadius = 0.4;
     constexpr int kExploredPercent = 30;
@@ -410,8 +407,8 @@ namespace
             nmpc.push_back(r.times.nmpc);
             solves += static_cast<double>(r.nmpcSolves);
         }
-        state.counters["call_median_ms"] = 1e3 * medianOf(totals);
-        state.counters["nmpc_median_ms"] = 1e3 * medianOf(nmpc);
+        state.counters["call_median_ms"] = 1e3 * median(totals);
+        state.counters["nmpc_median_ms"] = 1e3 * median(nmpc);
         state.counters["solves_per_call"] = totals.empty() ? 0.0 : solves / static_cast<double>(totals.size());
     }
     BENCHMARK(BM_ExplorationCall)->Iterations(20)->Unit(benchmark::kMillisecond);
@@ -462,7 +459,7 @@ namespace
             times.push_back(evaluator.getStageTimes().nmpc);
             solves += static_cast<double>(evaluator.getSolveCount());
         }
-        state.counters["nmpc_median_ms"] = 1e3 * medianOf(times);
+        state.counters["nmpc_median_ms"] = 1e3 * median(times);
         state.counters["solves_per_call"] = times.empty() ? 0.0 : solves / static_cast<double>(times.size());
         state.SetLabel(std::to_string(state.range(0)) + " thread(s), " + (state.range(1) == 0 ? "frontal" : "mumps") +
                        (state.range(2) != 0 ? ", pruning" : ", full"));

@@ -2,6 +2,8 @@
 // NMPC stage of one ERRT call (40 candidate paths). Counters: iterations per solve, time per iteration, and the
 // median and 95th percentile of the per-solve wall time (ms). See docs/nmpc.md for the figures.
 
+#include "BenchmarkStatistics.h"
+
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/nmpc/UavModel.h>
 
@@ -101,13 +103,12 @@ namespace
     {
         if (times.empty())
             return;
-        std::sort(times.begin(), times.end());
         double total = 0.0;
         for (double t : times)
             total += t;
         const auto n = static_cast<double>(times.size());
-        state.counters["median_ms"] = 1e3 * times[times.size() / 2];
-        state.counters["p95_ms"] = 1e3 * times[std::min(times.size() - 1, static_cast<std::size_t>(0.95 * n))];
+        state.counters["median_ms"] = 1e3 * errt::bench::median(times);
+        state.counters["p95_ms"] = 1e3 * errt::bench::quantile(times, 0.95);
         state.counters["iter_per_solve"] = static_cast<double>(iterations) / n;
         state.counters["ms_per_iter"] = iterations > 0 ? 1e3 * total / static_cast<double>(iterations) : 0.0;
         state.counters["failures"] = failures;

@@ -7,6 +7,7 @@
 // Every benchmark runs a fixed number of calls over seeds 1..10 and reports medians as counters (ms); the Google
 // Benchmark time column is the mean of all the work of one iteration and is not the figure to read. The weights are
 // ExplorationParameters' defaults (K_d = K_nu = K_a = 1) or those of a shipped preset (planners/config).
+#include "BenchmarkStatistics.h"
 #include "BenchmarkWorlds.h"
 
 #include <errt/exploration/GoalGenerator.h>
@@ -14,6 +15,7 @@
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/SeededRRTstar.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
 
@@ -42,14 +44,7 @@ namespace
 {
     constexpr std::uint64_t kSeeds = 10;
 
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return 0.0;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
+    using errt::bench::median;
 
     double secondsSince(const ompl::time::point &start)
     {
@@ -119,7 +114,9 @@ namespace
         const ob::ProblemDefinitionPtr &pdef = setup.simpleSetup->getProblemDefinition();
         pdef->clearSolutionPaths();
         setup.goalRegion->resetSampling();
-        auto planner = std::make_shared<og::RRTstar>(setup.simpleSetup->getSpaceInformation());
+        // Its goal bias seeded as ERRT's is, so that every run repeats.
+        auto planner = std::make_shared<errt::SeededRRTstar>(setup.simpleSetup->getSpaceInformation(),
+                                                             static_cast<std::uint_fast32_t>(setup.parameters.seed));
         planner->setRange(setup.parameters.range);
         planner->setProblemDefinition(pdef);
         planner->setup();
@@ -271,7 +268,7 @@ namespace
                 objective->setCostThreshold(firstSolution ? ob::Cost(std::numeric_limits<double>::infinity())
                                                           : ob::Cost(0.0));
                 pdef->setOptimizationObjective(objective);
-                auto rrt = std::make_shared<og::RRTstar>(si);
+                auto rrt = std::make_shared<errt::SeededRRTstar>(si, static_cast<std::uint_fast32_t>(parameters.seed));
                 rrt->setRange(parameters.range);
                 rrt->setProblemDefinition(pdef);
                 rrt->setup();
