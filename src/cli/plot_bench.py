@@ -65,7 +65,10 @@ def plot_boxes(d, world, runs, groups, planners):
             reached = [v for v in values if not math.isnan(v)]
             data.append(reached if reached else [math.nan])
             labels.append("%s\n(%d of %d)" % (group_label(planner, tuning, planners), len(reached), len(rows)))
-        box = ax.boxplot(data, labels=labels, patch_artist=True, widths=0.5)
+        # Labels set on the axis (boxplot's labels= is deprecated from matplotlib 3.9 on).
+        box = ax.boxplot(data, patch_artist=True, widths=0.5)
+        ax.set_xticks(range(1, len(labels) + 1))
+        ax.set_xticklabels(labels)
         for patch, colour in zip(box["boxes"], COLOURS * 4):
             patch.set_facecolor(colour)
             patch.set_alpha(0.35)
@@ -99,7 +102,8 @@ def step_value(times, values, t):
 
 def plot_coverage(d, world, runs, samples, groups, planners):
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    end = max((s[0][-1] for s in samples.values() if s[0]), default=1.0)
+    ids_here = {r["run"] for r in runs}  # this world's runs only
+    end = max((s[0][-1] for i, s in samples.items() if i in ids_here and s[0]), default=1.0)
     grid = [end * i / 400.0 for i in range(401)]
     for k, (planner, tuning) in enumerate(groups):
         ids = [r["run"] for r in runs if r["planner"] == planner and r["tuning"] == tuning]
