@@ -215,6 +215,8 @@ errt::FrontierSelector::Result errt::FrontierSelector::plan(const ob::SpaceInfor
         result.message = out.str();
         return result;
     }
+    // No path: the last try's RRT* status (often APPROXIMATE_SOLUTION, which tests true) is not the answer.
+    result.plannerStatus = ob::PlannerStatus::TIMEOUT;
     if (result.status == Status::Interrupted)
         result.message = "interrupted after " + std::to_string(result.tries) + " tries";
     else

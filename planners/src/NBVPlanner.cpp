@@ -267,6 +267,9 @@ ob::PlannerStatus errt::NBVPlanner::solve(const ob::PlannerTerminationCondition 
     if (!pdef_)
         throw Exception("NBVPlanner: no problem definition set");
     clear();  // every call grows a fresh tree (the original clears it per call)
+    // Its answer replaces the last call's: a shorter branch of an earlier call must not stay the problem's solution
+    // (OMPL ranks exact solutions by length, and this planner's do not improve from call to call as RRT*'s do).
+    pdef_->clearSolutionPaths();
 
     const ob::State *start = pdef_->getStartStateCount() > 0 ? pdef_->getStartState(0) : nullptr;
     if (start == nullptr || !si_->satisfiesBounds(start) || !si_->isValid(start))
@@ -331,7 +334,7 @@ ob::PlannerStatus errt::NBVPlanner::solve(const ob::PlannerTerminationCondition 
     if (stalled)
     {
         outcome_ = Outcome::Stalled;
-        OMPL_WARN("%s: %zu failed samples for %zu nodes, no gain found", getName().c_str(), iterations, added);
+        OMPL_WARN("%s: %zu samples for %zu nodes, no gain found", getName().c_str(), iterations, added);
         return ob::PlannerStatus::ABORT;
     }
     if (added >= maxNodes_)

@@ -184,6 +184,9 @@ TEST(FrontierSelector, FallsBackToTheNextGoalWhenTheBestIsUnreachable)
     EXPECT_EQ(one.tries, 1u);
     EXPECT_EQ(one.chosen, -1);
     EXPECT_TRUE(one.path.empty());
+    // No path, so no status that tests true (RRT*'s last try left APPROXIMATE_SOLUTION here).
+    EXPECT_EQ(one.plannerStatus, ob::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(static_cast<bool>(one.plannerStatus));
 
     // An invalid goal (it sees the +x frontier, but lies within the robot radius of the ceiling) is skipped
     // without planning.
@@ -192,6 +195,7 @@ TEST(FrontierSelector, FallsBackToTheNextGoalWhenTheBestIsUnreachable)
     const auto invalid = selector.plan(s.si, robot, {underCeiling});
     EXPECT_EQ(invalid.tries, 1u);
     EXPECT_EQ(invalid.status, errt::FrontierSelector::Status::Unreachable);
+    EXPECT_EQ(invalid.plannerStatus, ob::PlannerStatus::TIMEOUT);  // was UNKNOWN (no try planned)
 }
 
 TEST(FrontierSelector, StatusesAndMisuse)

@@ -361,8 +361,18 @@ TEST(NBVPlanner, SolveClearCyclesAndPlannerData)
     auto planner = plannerFor(s, pdef, 9);
     for (int k = 0; k < 3; ++k)
     {
-        pdef->clearSolutionPaths();
+        // The problem definition is reused as is: each call's best branch replaces the last call's (the calls draw
+        // different samples, and OMPL ranks exact solutions by length, so an earlier shorter branch stayed first).
         ASSERT_EQ(planner->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(pdef->getSolutionCount(), 1u);
+        const auto solution = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+        const std::vector<Vector3d> branch = planner->getBestBranch();
+        ASSERT_EQ(solution->getStateCount(), branch.size());
+        for (std::size_t i = 0; i < branch.size(); ++i)
+        {
+            const auto *state = solution->getState(i)->as<ob::RealVectorStateSpace::StateType>();
+            EXPECT_EQ(Vector3d(state->values[0], state->values[1], state->values[2]), branch[i]) << i;
+        }
         ob::PlannerData data(s.si);
         planner->getPlannerData(data);
         EXPECT_EQ(data.numVertices(), planner->getTree().size());

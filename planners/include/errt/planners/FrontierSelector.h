@@ -38,11 +38,13 @@ namespace errt
      * Options::interpolationSpacing. A goal not reached counts as a try and the next one is attempted.
      *
      * Requirements: @p si a set-up RealVectorStateSpace(3) SpaceInformation with the validity checker and motion
-     * validator of the same map as the visibility (as errt::ExplorationProblem builds them). Determinism: RRT*
-     * draws from OMPL's RNGs, so seed them with ompl::RNG::setSeed() before plan() for reproducible paths; rank()
-     * is deterministic.
+     * validator of the same map as the visibility (as errt::ExplorationProblem builds them); plan() calls
+     * si->setup() when it is not set up yet. Determinism: RRT*'s own random choices come from Options::seed (try k
+     * uses seed + k), its samples from the space's state sampler, which SeededRealVectorSampler::seedSpace() seeds
+     * (ExplorationProblem does both); rank() is deterministic.
      *
-     * rank() and plan() are const and share no mutable state: one selector may serve several threads.
+     * rank() and plan() are const and share no mutable state: one selector may serve several threads, on space
+     * informations that are set up (setup() of one shared by threads would race).
      */
     class FrontierSelector
     {
@@ -94,8 +96,9 @@ namespace errt
         struct Result
         {
             Status status{Status::NoGoal};  ///< see Status
-            /// RRT*'s status on the last try; INVALID_START, INVALID_GOAL (no goal sees unknown space), TIMEOUT (the
-            /// termination condition fired before the next try) or UNKNOWN (no ranked goal was valid) otherwise
+            /// EXACT_SOLUTION when Reached; TIMEOUT when no goal was reached (Unreachable, Interrupted: the status
+            /// of a failed search, never RRT*'s APPROXIMATE_SOLUTION, which tests true); INVALID_START; INVALID_GOAL
+            /// (NoGoal)
             ompl::base::PlannerStatus plannerStatus;
             std::vector<Scored> ranking;        ///< rank()'s order
             std::size_t tries{0};               ///< goals attempted (invalid goals included)

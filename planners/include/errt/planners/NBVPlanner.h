@@ -40,15 +40,18 @@ namespace errt
      *  - NoGain (INVALID_GOAL): `max_nodes` nodes were added and none has V > zero_gain: nothing to explore
      *    within reach of this tree (the original shuts down here: "No gain found").
      *  - Interrupted (TIMEOUT): the termination condition fired before any gain was found.
-     *  - Stalled (ABORT): more than `failed_sample_factor * (nodes + 1)` samples failed to extend the tree before
-     *    any gain was found (the original flies back to its previous root here).
+     *  - Stalled (ABORT): more than `failed_sample_factor * (nodes + 1)` samples were drawn (those that extended
+     *    the tree count too, as the original's loop count) before any gain was found (the original flies back to
+     *    its previous root here).
      *  - InvalidStart (INVALID_START): no start state, or the first one is invalid or out of bounds.
      *
      * Requirements: a RealVectorStateSpace of dimension 3 (the position; the sensor is a 360 degree lidar, so no
      * yaw is sampled), its validity checker and motion validator (as errt::ExplorationProblem builds them on a
      * PlanningMap with unknown space as obstacle), and a SensorVisibility on the same map snapshot
      * (setSensorVisibility()). The problem definition's goal, if any, is ignored (only the start is used), so the
-     * planner also runs inside ompl::tools::Benchmark.
+     * planner also runs inside ompl::tools::Benchmark; its EXACT_SOLUTION means "a branch with gain", not that the
+     * branch reaches that goal. Each solve() first clears the problem definition's solution paths: the one left is
+     * this call's best branch (an earlier call's shorter one would otherwise rank first).
      *
      * Determinism: samples come from the planner's own ompl::RNG (seed: the `seed` parameter, by default drawn
      * from OMPL's seed sequence, so ompl::RNG::setSeed() before construction fixes it); nearest neighbours are
