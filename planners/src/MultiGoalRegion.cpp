@@ -125,7 +125,9 @@ void errt::MultiGoalRegion::sampleGoal(ob::State *st) const
 
 unsigned int errt::MultiGoalRegion::maxSampleCount() const
 {
-    return static_cast<unsigned int>(1000 * goals_.size());
+    // Saturated: 1000 * N wraps past 2^32 for N above about 4.3 million goals.
+    constexpr std::size_t kMax = std::numeric_limits<unsigned int>::max();
+    return static_cast<unsigned int>(goals_.size() > kMax / 1000 ? kMax : 1000 * goals_.size());
 }
 
 void errt::MultiGoalRegion::print(std::ostream &out) const

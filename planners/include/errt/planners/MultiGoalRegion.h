@@ -17,7 +17,11 @@ namespace errt
      * Distances are the space information's state distance (for SE3 this includes the rotation term), so the
      * balls agree with the nearest-neighbour queries of OMPL planners. sampleGoal() returns the goal centres in
      * turn (0, 1, ..., N-1, 0, ...), deterministically; maxSampleCount() is 1000 * N so that RRT*'s goal bias,
-     * which stops once it holds maxSampleCount() goal vertices, stays on while the tree reaches many goals.
+     * which stops once it holds maxSampleCount() goal vertices, stays on while the tree reaches many goals. So it is
+     * not OMPL's "samples before repeating" (N): RRT* (with no intermediate-solution callback) adds a goal centre
+     * drawn again as a duplicate vertex with a zero-length edge (5-13 in ERRT's trees of 84-134 vertices on the 30 %
+     * cave, seeds 1-5), and planners that take goal states through PlannerInputStates::nextGoal (RRTConnect,
+     * PRM, ...) may receive each centre many times (docs/planner.md).
      *
      * Thread safety: the query methods are const and may run concurrently. sampleGoal() advances an atomic
      * cursor, so concurrent callers each get a goal, but the order in which they get them is then unspecified.
@@ -71,7 +75,7 @@ namespace errt
         /** @brief Copy the next goal centre (cycling through the goals) into @p st. Does nothing with no goal. */
         void sampleGoal(ompl::base::State *st) const override;
 
-        /** @brief 1000 * N. */
+        /** @brief 1000 * N (saturated at the largest unsigned int). */
         unsigned int maxSampleCount() const override;
 
         /** @brief Restart sampleGoal() at goal 0. */
