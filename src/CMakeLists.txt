@@ -58,14 +58,18 @@ target_include_directories(errt PUBLIC
 # Internal headers shared by the modules (common/): never installed.
 target_include_directories(errt PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # assimp reads mesh worlds (world/MeshImporter.cpp) and is private: no public header includes it. Consumers of
-# the shared library need nothing of it; a static library's link interface names assimp::assimp, so then the
-# installed package finds it too (errtPrivateDependencies.cmake, included by errtDependencies.cmake).
+# the shared library need nothing of it; a static library's link interface names assimp::assimp (and Ipopt), so
+# then the installed package finds them too (errtPrivateDependencies.cmake, included by errtDependencies.cmake).
 find_package(assimp 5 CONFIG REQUIRED)
+# Ipopt (the NMPC solver, nmpc/) is private in the same way.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ERRT_IPOPT REQUIRED QUIET IMPORTED_TARGET GLOBAL ipopt)
 target_link_libraries(errt
   PUBLIC errt::ompl errt::octomap Eigen3::Eigen Boost::boost
   PRIVATE PkgConfig::ERRT_IPOPT assimp::assimp $<BUILD_INTERFACE:errt_build_options>)
 if(NOT BUILD_SHARED_LIBS)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake "find_dependency(assimp 5 CONFIG)\n")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake "find_dependency(assimp 5 CONFIG)\n"
+    "find_dependency(PkgConfig)\npkg_check_modules(ERRT_IPOPT REQUIRED QUIET IMPORTED_TARGET GLOBAL ipopt)\n")
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/errt)
 endif()
 set_target_properties(errt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -6,9 +6,9 @@ find_dependency(Eigen3 3.3 CONFIG)
 find_dependency(Boost 1.71 COMPONENTS serialization filesystem system)
 find_dependency(octomap CONFIG)
 find_dependency(ompl 1.5 CONFIG)
-find_dependency(PkgConfig)
-pkg_check_modules(ERRT_IPOPT REQUIRED QUIET IMPORTED_TARGET GLOBAL ipopt)
-# Private dependencies that a static errt's consumers must link as well (written only for a static build).
+# Ipopt and assimp are private (no public header includes them): the build finds them (src/CMakeLists.txt), and
+# a shared errt's consumers need neither. A static errt's link interface names them, so its consumers find them
+# here (errtPrivateDependencies.cmake, written only for a static build).
 include("${CMAKE_CURRENT_LIST_DIR}/errtPrivateDependencies.cmake" OPTIONAL)
 
 # OMPL 1.5 exports variables only: wrap them in an imported target.
