@@ -21,7 +21,7 @@ namespace
 int main()
 {
     auto model = std::make_shared<errt::UavModel>();  // the paper's 8-state UAV model, default constants
-    errt::NmpcSolver solver(model);                   // n_p = 50, Ts = 0.5 s, the paper's weights
+    errt::NmpcSolver solver(model);                   // n_p = 50, Ts = 0.5 s (the paper's), default weights
 
     Eigen::VectorXd hover = Eigen::VectorXd::Zero(model->getStateDimension());  // hovering at the first point
     hover.head<3>() = Eigen::Vector3d(0.0, 0.0, 1.5);

@@ -162,7 +162,7 @@ foreach(case plan_nonfinite_start plan_bad_bounds plan_bad_counts plan_unknown_p
   set_tests_properties(cli_robustness_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 
-# cli
-
-# The installed-package consumer: configure, build and run tests/consumer against an install prefix.
-# Run by dev.sh after `cmake --install`; see tests/consumer/CMakeLists.txt.
+# The public headers: errt/errt.h includes each of them (tests/cli/UmbrellaHeaderTest.cmake). The
+# installed-package consumer (tests/consumer) is built and run by dev.sh after `cmake --install`, not by ctest.
+add_test(NAME umbrella_header COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/UmbrellaHeaderTest.cmake)

@@ -9,6 +9,7 @@
 #include <errt/exploration/GoalGenerator.h>
 #include <errt/exploration/InformationGain.h>
 #include <errt/map/Bounds.h>
+#include <errt/map/GridIndex.h>
 #include <errt/map/OctoMapValidityChecker.h>
 #include <errt/map/PlanningMap.h>
 #include <errt/map/RayHit.h>
@@ -37,7 +38,11 @@
 #include <errt/planners/ExplorationEvaluator.h>
 #include <errt/planners/ExplorationParameters.h>
 #include <errt/planners/ExplorationProblem.h>
+#include <errt/planners/FrontierSelector.h>
 #include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/NBVPlanner.h>
+#include <errt/planners/SeededRRTstar.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/planners/TrajectoryImprover.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorModel.h>

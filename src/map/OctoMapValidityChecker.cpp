@@ -31,6 +31,9 @@ errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInfo
 {
     if (!map_)
         throw Exception("OctoMapValidityChecker: the planning map is null");
+    // A map over other bounds than the space's: a state must lie inside both.
+    space_ = spaceBounds();
+    spaceIsNotMap_ = space_.min != map_->bounds().min || space_.max != map_->bounds().max;
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 
@@ -52,7 +55,7 @@ errt::Bounds errt::OctoMapValidityChecker::spaceBounds() const
 bool errt::OctoMapValidityChecker::isValid(const ompl::base::State *state) const
 {
     const Eigen::Vector3d p = position_.position(state);
-    return map_->inBounds(p) && map_->isSphereFree(p);
+    return (!spaceIsNotMap_ || space_.contains(p)) && map_->inBounds(p) && map_->isSphereFree(p);
 }
 
 double errt::OctoMapValidityChecker::clearance(const ompl::base::State *state) const

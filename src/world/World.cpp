@@ -271,8 +271,10 @@ errt::World errt::World::pooled(double resolution) const
     const Eigen::Vector3d lo = (fine.origin() / resolution).array().floor().matrix() * resolution;
     const Eigen::Vector3d fineMax = fine.origin() + fine.dims().cast<double>() * fine.resolution();
     const Eigen::Vector3d hiCount = ((fineMax - lo) / resolution).array().ceil().matrix();
-    if (hiCount.prod() > 2147483647.0)
-        throw Exception("World::pooled: resolution " + numberText(resolution) + " gives more than 2^31 voxels");
+    // A World holds at most kMaxVoxels voxels: checked before the grid is made (at 2^31 it took about 2 GB first).
+    if (hiCount.prod() > static_cast<double>(kMaxVoxels))
+        throw Exception("World::pooled: resolution " + numberText(resolution) + " gives " + numberText(hiCount.prod()) +
+                        " voxels, more than the " + std::to_string(kMaxVoxels) + " a world may have");
     const Eigen::Vector3i dims = hiCount.cast<int>();
     VoxelGrid coarse(lo, resolution, dims, VoxelState::Free);
     const double r0 = fine.resolution();

@@ -18,10 +18,13 @@ namespace errt
 
     /**
      * @brief OMPL state validity checker on an OctoMap: a state is valid iff its position lies inside the state
-     * space bounds and the robot sphere around it touches no blocked voxel of the planning map.
+     * space bounds and the planning map's bounds and the robot sphere around it touches no blocked voxel of the map.
      *
      * Works for RealVectorStateSpace(3) and SE3StateSpace (position only). The map is a PlanningMap snapshot of
      * the octree over the state space bounds; unknown space is an obstacle by default.
+     *
+     * Thread safety: the checks are const and may run concurrently; the setters replace the map and must not run
+     * while a check (or a VoxelMotionValidator on this checker) is running.
      */
     class OctoMapValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -34,18 +37,26 @@ namespace errt
         OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const octomap::OcTree> tree,
                                double robotRadius);
 
-        /** @brief Use an existing planning map (its robot radius and unknown-space rule apply). */
+        /**
+         * @brief Use an existing planning map (its robot radius and unknown-space rule apply); a state must lie
+         * inside both the space's bounds and the map's.
+         * @throws errt::Exception for a null map or an unsupported state space.
+         */
         OctoMapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const PlanningMap> map);
 
-        /** @brief Valid iff inside the bounds and the robot sphere is clear. */
+        /** @brief Valid iff inside the bounds (the space's and the map's) and the robot sphere is clear. */
         bool isValid(const ompl::base::State *state) const override;
 
         /** @brief Distance from the robot sphere to the nearest blocked voxel (negative: penetration depth). */
         double clearance(const ompl::base::State *state) const override;
 
-        /** @brief Grid resolution (g_res); rebuilds the snapshot. 0 = the octree's own. */
+        /**
+         * @brief Grid resolution (g_res); rebuilds the snapshot. 0 = the octree's own.
+         * @throws errt::Exception for a resolution that is negative, not finite or no integer multiple of the
+         * octree's.
+         */
         void setResolution(double resolution);
-        /** @brief Robot sphere radius (> 0); rebuilds the snapshot. */
+        /** @brief Robot sphere radius; rebuilds the snapshot. @throws errt::Exception unless finite and > 0. */
         void setRobotRadius(double radius);
         /** @brief Whether unknown space is an obstacle (default true); rebuilds the snapshot. */
         void setUnknownIsObstacle(bool unknownIsObstacle);
@@ -62,5 +73,7 @@ namespace errt
 
         StatePosition position_;
         std::shared_ptr<const PlanningMap> map_;
+        Bounds space_;               ///< the state space's position bounds
+        bool spaceIsNotMap_{false};  ///< the map's bounds differ from the space's (checked as well)
     };
 }  // namespace errt

@@ -42,7 +42,7 @@ namespace errt
     class PlanningMap
     {
     public:
-        /** @brief The most voxels a grid may have (2^28, about 270 M: the 100 x 100 x 20 m world at 0.1 m is 20 M). */
+        /** @brief The most voxels a grid may have (2^28, about 270 M: the 100 x 100 x 20 m world at 0.1 m is 200 M). */
         static constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 28;
 
         /**

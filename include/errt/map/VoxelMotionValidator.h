@@ -25,7 +25,8 @@ namespace errt
         /**
          * @brief Validate motions on the map of @p si's state validity checker, which must be an
          * OctoMapValidityChecker. The validator follows that checker: after its setRobotRadius(),
-         * setResolution() or setUnknownIsObstacle(), motions are checked on its new map.
+         * setResolution() or setUnknownIsObstacle(), motions are checked on its new map. It stays with that
+         * checker: one set on @p si later (setStateValidityChecker()) is not followed; make a new validator then.
          * @throws errt::Exception otherwise.
          */
         explicit VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si);

@@ -64,9 +64,10 @@ namespace errt
 
         /**
          * @brief The known map: an octree at the world's resolution holding only known voxels (max-likelihood free
-         * or occupied); unknown voxels are absent. Updated in place by revealAround() and observe().
+         * or occupied); unknown voxels are absent. Updated in place by revealAround() and observe(), and read-only
+         * to callers (a change through it would leave the simulator's counts and mask behind).
          */
-        const std::shared_ptr<octomap::OcTree> &knownMap() const { return known_; }
+        std::shared_ptr<const octomap::OcTree> knownMap() const { return known_; }
         /** @brief Number of world voxels known. */
         std::size_t knownCount() const { return knownCount_; }
         /** @brief Number of known voxels that are discoverable. */

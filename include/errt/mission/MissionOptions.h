@@ -19,7 +19,9 @@ namespace errt
      */
     struct MissionOptions
     {
-        /** @brief The planner's parameters for every call; the mission overrides only the seed (see seed). */
+        /** @brief The planner's parameters for every call; the mission sets each call's seed (see seed), and its
+         *  retries after failed plans double `iter` (up to 32x) and sample goals in the whole map (ExplorationMission).
+         */
         ExplorationProblem::Parameters planner{defaultPlanner()};
         /** @brief Where the mission starts; empty = the world's own start (World::start()). */
         std::optional<Eigen::Vector3d> start;

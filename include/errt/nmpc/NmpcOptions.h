@@ -54,7 +54,9 @@ namespace errt
         {
             /**
              * @brief errt's frontal LDL^T with threshold pivoting (exact, reentrant), given to Ipopt through its MA27
-             *        interface; solves of separate solvers may run in parallel threads.
+             *        interface; solves of separate solvers may run in parallel threads. Process-wide: once a solver
+             *        with it has solved, `linear_solver ma27` in any IpoptApplication of the process means this
+             *        solver (Ipopt's linear-solver loader holds one MA27; docs/nmpc.md). Mumps leaves Ipopt as is.
              */
             Frontal,
             /** @brief Ipopt's MUMPS (Debian's sequential MUMPS 5.5): solves of all solvers run one at a time. */

@@ -40,11 +40,13 @@ namespace errt
         /**
          * @brief An objective using @p solver, for vehicles starting in @p startState (size of the solver's model
          *        state, e.g. the UAV's [p, v, phi, theta]).
+         * @throws errt::Exception for a null @p si or @p solver, or a start state of the wrong size or not finite.
          */
         ActuationObjective(const ompl::base::SpaceInformationPtr &si, NmpcSolverPtr solver,
                            const Eigen::VectorXd &startState);
 
-        /** @brief An objective with its own solver for the UAV model and @p options. */
+        /** @brief An objective with its own solver for the UAV model and @p options.
+         *  @throws errt::Exception as the constructor above, and for invalid @p options. */
         ActuationObjective(const ompl::base::SpaceInformationPtr &si, const Eigen::VectorXd &startState,
                            const NmpcOptions &options = NmpcOptions());
 
@@ -54,10 +56,12 @@ namespace errt
         /** @brief Zero: J_a is not a per-motion quantity (see the class documentation). */
         ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
-        /** @brief Solve the NMPC along @p path from the start state; the summary carries J_a and the status. */
+        /** @brief Solve the NMPC along @p path from the start state; the summary carries J_a and the status.
+         *  @throws errt::Exception for an empty path. */
         NmpcSummary solvePath(const ompl::geometric::PathGeometric &path) const;
 
-        /** @brief As solvePath(path), warm-started from @p initialInputs. */
+        /** @brief As solvePath(path), warm-started from @p initialInputs. @throws errt::Exception as solvePath(path).
+         */
         NmpcSummary solvePath(const ompl::geometric::PathGeometric &path,
                               const std::vector<Eigen::VectorXd> &initialInputs) const;
 
@@ -71,12 +75,14 @@ namespace errt
          *  most the solver's n_p points, all the solver uses). */
         std::vector<Eigen::Vector3d> referencePositions(const ompl::geometric::PathGeometric &path) const;
 
-        /** @brief Set the measured state the vehicle starts in. */
+        /** @brief Set the measured state the vehicle starts in. @throws errt::Exception for a wrong size or a
+         *  non-finite entry. */
         void setStartState(const Eigen::VectorXd &startState);
         /** @brief The measured state the vehicle starts in. */
         const Eigen::VectorXd &getStartState() const { return startState_; }
 
-        /** @brief Resample paths at this arc-length spacing [m] before solving; 0 (default) uses the states. */
+        /** @brief Resample paths at this arc-length spacing [m] before solving; 0 (default) uses the states.
+         *  @throws errt::Exception unless finite and >= 0. */
         void setReferenceSpacing(double spacing);
         /** @brief The resampling spacing [m]; 0 means none. */
         double getReferenceSpacing() const { return referenceSpacing_; }

@@ -61,6 +61,7 @@ namespace errt
          * errt::Exception naming the file and the problem. The bounds are the metric bounding box of the
          * known voxels; unknown voxels inside it are treated as solid. The start and description are read
          * from the `# errt-start:` and `# errt-description:` comment lines that save() writes, if present.
+         * @throws errt::Exception for a file that cannot be read or is not a valid OctoMap of type OcTree.
          */
         static World load(const std::string &path);
 
@@ -87,8 +88,8 @@ namespace errt
          * world overlapping it is occupied or lies outside the bounds (conservative), free otherwise. The new grid
          * is aligned with multiples of @p resolution and covers the old bounds. The start moves to the centre of its
          * new voxel, which must be free; the description gains the new resolution.
-         * @throws errt::Exception for a resolution that is not finite and > 0, a grid of more than 2^31 voxels, or
-         * a start that pooling made solid.
+         * @throws errt::Exception for a resolution that is not finite and > 0, a grid of more than kMaxVoxels
+         * voxels (checked before it is made), or a start that pooling made solid.
          */
         World pooled(double resolution) const;
         /** @brief The ground-truth octree (shared, read-only). */

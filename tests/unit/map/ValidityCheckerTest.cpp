@@ -2,6 +2,7 @@
 
 #include <errt/Exception.h>
 #include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/PlanningMap.h>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -48,6 +49,38 @@ TEST(OctoMapValidityChecker, RealVectorStates)
     EXPECT_FALSE(checker->isValid(s.get()));
     s[0] = -1.0;  // outside the state space bounds
     EXPECT_FALSE(checker->isValid(s.get()));
+}
+
+TEST(OctoMapValidityChecker, AGivenMapOverLargerBoundsStillKeepsTheSpaceBounds)
+{
+    // The map covers [0, 10] x [0, 6] x [0, 6], the space only [0, 4]^3: (4.5, 3, 3) is free in the map but outside
+    // the space (it was reported valid).
+    errt::Bounds mapBounds;
+    mapBounds.min = Eigen::Vector3d(0, 0, 0);
+    mapBounds.max = Eigen::Vector3d(10, 6, 6);
+    errt::PlanningMap::Options options;
+    options.robotRadius = 0.4;
+    const auto map = std::make_shared<const errt::PlanningMap>(wallWorld(), mapBounds, options);
+    const auto si = rv3(0.0, 4.0);
+    const errt::OctoMapValidityChecker checker(si, map);
+    ob::ScopedState<ob::RealVectorStateSpace> s(si);
+    s[0] = 4.5;
+    s[1] = 3.0;
+    s[2] = 3.0;
+    EXPECT_TRUE(map->isSphereFree(Eigen::Vector3d(4.5, 3.0, 3.0)));
+    EXPECT_FALSE(si->satisfiesBounds(s.get()));
+    EXPECT_FALSE(checker.isValid(s.get()));
+    s[0] = 3.0;
+    EXPECT_TRUE(checker.isValid(s.get()));
+    // A map over exactly the space's bounds: the same answers.
+    errt::Bounds spaceBounds;
+    spaceBounds.min = Eigen::Vector3d::Zero();
+    spaceBounds.max = Eigen::Vector3d::Constant(4.0);
+    const errt::OctoMapValidityChecker same(
+        si, std::make_shared<const errt::PlanningMap>(wallWorld(), spaceBounds, options));
+    EXPECT_TRUE(same.isValid(s.get()));
+    s[0] = 4.5;
+    EXPECT_FALSE(same.isValid(s.get()));
 }
 
 TEST(OctoMapValidityChecker, SE3UsesThePosition)

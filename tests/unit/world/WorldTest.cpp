@@ -285,4 +285,15 @@ TEST(WorldPooled, CoarseVoxelIsOccupiedWhenAnyFineVoxelIs)
     EXPECT_THROW(blocked.pooled(1.0), errt::Exception);
     EXPECT_THROW(fine.pooled(0.0), errt::Exception);
     EXPECT_THROW(fine.pooled(std::nan("")), errt::Exception);
+    // A grid too large for a World is refused before it is made: 2 m^3 at 0.004 m is 1.25e8 voxels, above
+    // kMaxVoxels (2^26) but below the 2^31 checked before (the grid was then made and filled, then refused).
+    try
+    {
+        fine.pooled(0.004);
+        ADD_FAILURE() << "a 1.25e8-voxel world accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("more than the 67108864 a world may have"), std::string::npos) << e.what();
+    }
 }

@@ -65,7 +65,7 @@ namespace errt
     class ExplorationProblem
     {
     public:
-        /** @brief The tree planner (ERRT or the RRT* baseline). */
+        /** @brief The tree planner (ERRT, or a baseline: RRT*, NBVP, frontier). */
         using Planner = ExplorationPlanner;
 
         /**

@@ -102,7 +102,10 @@ namespace errt
 
         using ompl::base::Planner::solve;
 
-        /** @brief Grow the tree from the start state (see the class description) and publish the best branch. */
+        /**
+         * @brief Grow the tree from the start state (see the class description) and publish the best branch.
+         * @throws errt::Exception when no sensor visibility or no problem definition is set.
+         */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
 
         /** @brief Drop the tree and the results (keeps the seed branch, the parameters and the RNG state). */
