@@ -484,6 +484,16 @@ TEST(ExplorationProblem, NbvpHistoryIsExplicitAndResettable)
     ASSERT_FALSE(history.empty());
     problem.solve(cave.known, cave.world->bounds(), x0, testParameters(5));  // ERRT
     EXPECT_EQ(problem.getHistory(), history);
+    // The history is used: the next call from the end of the first path plans otherwise with it than without.
+    const auto next = errt::ExplorationProblem::uavState(first.path.back());
+    errt::ExplorationProblem without;
+    const auto withHistory = problem.solve(cave.known, cave.world->bounds(), next, nbvp);
+    const auto withoutHistory = without.solve(cave.known, cave.world->bounds(), next, nbvp);
+    ASSERT_EQ(withHistory.outcome, errt::ExplorationProblem::Outcome::Selected) << withHistory.message;
+    // Both fly the same first edge here; the best branches differ (6 edges with the history, 8 without), and so
+    // do the rests they keep for the next call.
+    EXPECT_NE(withHistory.message, withoutHistory.message);
+    EXPECT_NE(problem.getHistory(), without.getHistory());
     problem.resetHistory();
     EXPECT_TRUE(problem.getHistory().empty());
     const auto again = problem.solve(cave.known, cave.world->bounds(), x0, nbvp);
