@@ -17,8 +17,9 @@ namespace errt
      * 2. removeRedundant(): greedy from the start; a vertex is redundant when the last kept vertex before it
      *    connects collision-free to the vertex after it, and is then dropped. The endpoints are always kept.
      * 3. interpolate(): every segment a -> b is cut into points at exactly `spacing` from a along the segment,
-     *    then b; consecutive points are at most `spacing` apart and every kept vertex (corners and both
-     *    endpoints) is a point of the result, bit-identical.
+     *    then b; consecutive points are at most `spacing` apart (the last gap of a segment of length L at most
+     *    spacing + 1e-9 max(1, L): no point is put a rounding error before b) and every kept vertex (corners and
+     *    both endpoints) is a point of the result, bit-identical; repeated states add no point.
      *
      * Motions are checked with the space information's motion validator, which assumes the first state of a
      * motion valid; the tree vertices are valid by construction.
