@@ -240,6 +240,17 @@ namespace
         return fs::path(source).stem().string();
     }
 
+    /** 64-bit FNV-1a of @p bytes, as 16 hex digits: a name for content, not a cryptographic hash. */
+    std::string digest(const std::string &bytes)
+    {
+        std::uint64_t h = 14695981039346656037ULL;
+        for (const unsigned char c : bytes)
+            h = (h ^ c) * 1099511628211ULL;
+        std::ostringstream out;
+        out << std::hex << std::setw(16) << std::setfill('0') << h;
+        return out.str();
+    }
+
     /** One run of the sweep. */
     struct Run
     {
@@ -257,6 +268,9 @@ namespace
         unsigned int runs{10};
         std::uint64_t seedBase{1};
         std::optional<double> timeLimit, planningCharge;
+        // What each tuning and world holds (digest()): of the tuning's options as tuning.yaml writes them, of the
+        // world file's bytes. Empty when unknown (a bench.json written before they were recorded).
+        std::vector<std::string> tuningDigests, worldDigests;
 
         std::size_t size() const { return planners.size() * tunings.size() * worlds.size() * runs; }
 
@@ -321,10 +335,15 @@ namespace
             j["seed_base"] = seedBase;
             j["time_limit_s"] = timeLimit ? nlohmann::json(*timeLimit) : nlohmann::json(nullptr);
             j["planning_charge_s"] = planningCharge ? nlohmann::json(*planningCharge) : nlohmann::json(nullptr);
+            if (!tuningDigests.empty())
+                j["tuning_digests"] = tuningDigests;
+            if (!worldDigests.empty())
+                j["world_digests"] = worldDigests;
             return j;
         }
 
-        /** What makes two folders parts of the same sweep: the names (not the paths) and the figures. */
+        /** What makes two folders parts of the same sweep: the names (not the paths), the figures and what the
+         *  tunings and worlds hold (two tunings of one name that differ are two sweeps). */
         nlohmann::json identity() const
         {
             nlohmann::json j = toJson();
@@ -347,6 +366,10 @@ namespace
                     s.timeLimit = j.at("time_limit_s").get<double>();
                 if (!j.at("planning_charge_s").is_null())
                     s.planningCharge = j.at("planning_charge_s").get<double>();
+                if (j.contains("tuning_digests"))
+                    s.tuningDigests = j.at("tuning_digests").get<std::vector<std::string>>();
+                if (j.contains("world_digests"))
+                    s.worldDigests = j.at("world_digests").get<std::vector<std::string>>();
                 s.finish();
                 return s;
             }
@@ -737,6 +760,25 @@ namespace
         std::vector<errt::World> worlds;
         for (const auto &world : sweep.worlds)
             worlds.push_back(errt::cli::loadWorld(world, 0.0, std::nullopt));
+        for (const auto &o : tuned)
+        {
+            std::ostringstream text;
+            errt::cli::writeMissionTuning(text, o);
+            sweep.tuningDigests.push_back(digest(text.str()));
+        }
+        for (const auto &world : sweep.worlds)
+        {
+            // The built-in cave is named by its name (it is generated, the same in every build of this version).
+            if (world == "cave")
+            {
+                sweep.worldDigests.push_back(digest("built-in cave"));
+                continue;
+            }
+            std::ifstream in(world, std::ios::binary);
+            std::ostringstream bytes;
+            bytes << in.rdbuf();
+            sweep.worldDigests.push_back(digest(bytes.str()));
+        }
         // What each mission's constructor checks (start, g_res against the world, ...), for every tuning and world,
         // so that a bad pair fails now and not hours into the sweep.
         for (std::size_t t = 0; t < tuned.size(); ++t)
@@ -906,11 +948,12 @@ namespace
                 firstSource = dir;
             }
             else
-                require(
-                    here.identity() == sweep->identity(),
-                    dir + " and " + firstSource +
-                        " hold different sweeps (planners, tunings, worlds, runs, seed base or overrides differ): " +
-                        here.identity().dump() + " vs " + sweep->identity().dump());
+                require(here.identity() == sweep->identity(), dir + " and " + firstSource +
+                                                                  " hold different sweeps (planners, tunings, worlds "
+                                                                  "or their contents, runs, seed base or overrides "
+                                                                  "differ): " +
+                                                                  here.identity().dump() + " vs " +
+                                                                  sweep->identity().dump());
 
             const fs::path runsPath = root / "runs.csv", coveragePath = root / "coverage.csv";
             const CsvTable r = readCsv(runsPath);

@@ -64,6 +64,13 @@ if(CASE STREQUAL "shards_merge")
   # Shards of another sweep (other seeds) do not mix.
   run(ok bench exploration --runs 1 --seed-base 7 ${SWEEP} --no-plots --out "${WORK}/other")
   run(".*different sweeps" bench merge "${WORK}/s1" "${WORK}/other" --out "${WORK}/mixed")
+  # Nor do shards whose tuning of the same name holds other values (the tuning file was edited in between).
+  file(READ "${DATA}/mission_fast.yaml" fast)
+  file(MAKE_DIRECTORY "${WORK}/edited")
+  file(WRITE "${WORK}/edited/mission_fast.yaml" "${fast}K_nu: 3\n")
+  run(ok bench exploration --runs 3 --worlds "${DATA}/two_rooms.bt" --tunings "${WORK}/edited/mission_fast.yaml"
+      --planning-charge 0.1 --quiet --no-plots --shard 2/2 --out "${WORK}/s2edited")
+  run(".*different sweeps .*tuning_digests" bench merge "${WORK}/s1" "${WORK}/s2edited" --out "${WORK}/mixed2")
 elseif(CASE STREQUAL "outputs")
   run(ok bench exploration --runs 1 ${SWEEP} --keep-runs --out "${WORK}/o")
   file(STRINGS "${WORK}/o/runs.csv" lines)
