@@ -68,8 +68,12 @@ target_link_libraries(errt
   PUBLIC errt::ompl errt::octomap Eigen3::Eigen Boost::boost
   PRIVATE PkgConfig::ERRT_IPOPT assimp::assimp $<BUILD_INTERFACE:errt_build_options>)
 if(NOT BUILD_SHARED_LIBS)
+  # Without Ipopt the package is not found (errt_FOUND false, with the reason), rather than a fatal error.
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake "find_dependency(assimp 5 CONFIG)\n"
-    "find_dependency(PkgConfig)\npkg_check_modules(ERRT_IPOPT REQUIRED QUIET IMPORTED_TARGET GLOBAL ipopt)\n")
+    "find_dependency(PkgConfig)\npkg_check_modules(ERRT_IPOPT QUIET IMPORTED_TARGET GLOBAL ipopt)\n"
+    "if(NOT ERRT_IPOPT_FOUND)\n  set(errt_FOUND FALSE)\n"
+    "  set(errt_NOT_FOUND_MESSAGE \"the static errt needs Ipopt: pkg-config finds no ipopt (coinor-libipopt-dev)\")\n"
+    "  return()\nendif()\n")
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/errtPrivateDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/errt)
 endif()
 set_target_properties(errt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

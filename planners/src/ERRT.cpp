@@ -167,7 +167,16 @@ void errt::ERRT::readInheritedParamsStrictly()
                 value = r.kind == Kind::Whole ? detail::parameterText(static_cast<std::uint64_t>(v))
                                               : detail::parameterText(v);
             }
-            if (!original->setValue(value))
+            bool set = false;
+            try
+            {
+                set = original->setValue(value);
+            }
+            catch (const std::exception &e)  // OMPL's conversion throws std::runtime_error for some texts
+            {
+                throw std::invalid_argument("parameter '" + name + "': " + e.what());
+            }
+            if (!set)
                 throw std::invalid_argument("parameter '" + name + "': RRT* refused '" + value + "'");
         };
         const std::string suggestion = r.suggestion != nullptr ? r.suggestion : original->getRangeSuggestion();

@@ -342,13 +342,18 @@ namespace
             return j;
         }
 
-        /** What makes two folders parts of the same sweep: the names (not the paths), the figures and what the
-         *  tunings and worlds hold (two tunings of one name that differ are two sweeps). */
-        nlohmann::json identity() const
+        /** What makes two folders parts of the same sweep: the names (not the paths), the figures and, with
+         *  @p contents, what the tunings and worlds hold (two tunings of one name that differ are two sweeps). */
+        nlohmann::json identity(bool contents = true) const
         {
             nlohmann::json j = toJson();
             j["tunings"] = tuningLabels;
             j["worlds"] = worldLabels;
+            if (!contents)
+            {
+                j.erase("tuning_digests");
+                j.erase("world_digests");
+            }
             return j;
         }
 
@@ -612,11 +617,14 @@ namespace
     /**
      * Removes what an earlier sweep wrote into @p dir and this one may not write again: summary.md and the figures
      * (a failed or figure-less sweep must not leave another sweep's report next to its runs.csv), and with
-     * @p runsFolder the per-run folders of --keep-runs.
+     * @p runsFolder the per-run folders of --keep-runs. Only in a sweep's folder (one with a bench.json): other
+     * folders keep what they hold.
      */
     void removeEarlierReport(const std::string &dir, bool runsFolder)
     {
         std::error_code ignored;
+        if (!fs::exists(fs::path(dir) / "bench.json", ignored))
+            return;
         fs::remove(fs::path(dir) / "summary.md", ignored);
         if (runsFolder)
             fs::remove_all(fs::path(dir) / "runs", ignored);
@@ -948,12 +956,15 @@ namespace
                 firstSource = dir;
             }
             else
-                require(here.identity() == sweep->identity(), dir + " and " + firstSource +
-                                                                  " hold different sweeps (planners, tunings, worlds "
-                                                                  "or their contents, runs, seed base or overrides "
-                                                                  "differ): " +
-                                                                  here.identity().dump() + " vs " +
-                                                                  sweep->identity().dump());
+            {
+                // Contents are compared when both folders recorded them (a bench.json of an earlier version did not).
+                const bool contents = !here.tuningDigests.empty() && !sweep->tuningDigests.empty();
+                require(here.identity(contents) == sweep->identity(contents),
+                        dir + " and " + firstSource +
+                            " hold different sweeps (planners, tunings, worlds or their contents, runs, seed base or "
+                            "overrides differ): " +
+                            here.identity(contents).dump() + " vs " + sweep->identity(contents).dump());
+            }
 
             const fs::path runsPath = root / "runs.csv", coveragePath = root / "coverage.csv";
             const CsvTable r = readCsv(runsPath);

@@ -3,6 +3,7 @@
 #include "CliError.h"
 #include "DataDirectories.h"
 #include "MissionConfig.h"
+#include "YamlFields.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -151,7 +152,14 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
         // and start flies the same mission.
         const fs::path path = root / "tuning.yaml";
         auto out = openFile(path);
-        out << "# The tuning this mission ran with (command-line flags and the mission seed included).\n";
+        const Eigen::Vector3d &start = mission.start();
+        const std::string world = extra.contains("world") && extra["world"].is_string()
+                                      ? extra["world"].get<std::string>()
+                                      : mission.world().description();
+        out << "# The tuning this mission ran with (command-line flags and the mission seed included). To fly it\n"
+            << "# again:\n#   errt explore --world " << world << " --start " << yamlNumberText(start.x()) << " "
+            << yamlNumberText(start.y()) << " " << yamlNumberText(start.z()) << " --resolution "
+            << yamlNumberText(mission.world().resolution()) << " --tuning " << path.string() << "\n";
         writeMissionTuning(out, mission.options());
         closeFile(out, path);
     }

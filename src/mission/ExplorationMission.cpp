@@ -83,12 +83,25 @@ std::string errt::ExplorationMission::check(const World &world, const MissionOpt
         return "ExplorationMission: parameter 'g_res' is " + detail::numberText(p.gRes) +
                "; it must be 0 (the world's resolution) or a positive integer multiple of the world's resolution " +
                detail::numberText(world.resolution());
+    // The robot's fit at the start, as DiscoverableSpace tests it, on a map of the box around the sphere only (the
+    // box is clipped to the world, whose outside is solid; the sphere stays two voxels inside its other faces).
     PlanningMap::Options mapOptions;
     mapOptions.robotRadius = p.robotRadius;
-    mapOptions.unknownIsObstacle = true;  // outside the world is solid
-    if (!PlanningMap(world.tree(), world.bounds(), mapOptions).isSphereFree(start))
-        return "ExplorationMission: the robot sphere of radius " + detail::numberText(p.robotRadius) +
-               " at the start " + detail::pointText(start) + " is not free in the ground truth";
+    mapOptions.unknownIsObstacle = true;
+    const Eigen::Vector3d margin = Eigen::Vector3d::Constant(p.robotRadius + 2.0 * world.resolution());
+    Bounds box;
+    box.min = (start - margin).cwiseMax(world.bounds().min);
+    box.max = (start + margin).cwiseMin(world.bounds().max);
+    try
+    {
+        if (!PlanningMap(world.tree(), box, mapOptions).isSphereFree(start))
+            return "ExplorationMission: the robot sphere of radius " + detail::numberText(p.robotRadius) +
+                   " at the start " + detail::pointText(start) + " is not free in the ground truth";
+    }
+    catch (const Exception &e)
+    {
+        return std::string("ExplorationMission: ") + e.what();
+    }
     return {};
 }
 
@@ -113,9 +126,11 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
     using Clock = std::chrono::steady_clock;
     const auto &params = options_.planner;
     const auto model = std::make_shared<const UavModel>();
-    const auto discoverySensor =
-        std::make_shared<const LidarModel>(params.rS + options_.discoveryMargin, params.thetaS, params.lS);
-    discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);  // nothing known
+    // A fresh simulator (nothing known) for every run after the first; the first uses the constructor's, so that
+    // a discovery() reference taken before it stays valid.
+    if (ran_)
+        discovery_ = std::make_unique<DiscoverySimulator>(world_, discovery_->sensor(), discoverable_);
+    ran_ = true;
     log_ = MissionLog();
 
     MissionSummary summary;

@@ -50,7 +50,8 @@ namespace errt
         ExplorationMission(const World &world, const MissionOptions &options);
         /**
          * @brief Empty when the constructor accepts @p world and @p options, else its message: the checks of the
-         * constructor without computing the discoverable set (cheap; e.g. for a sweep before its first mission).
+         * constructor without computing the discoverable set (cheap: the robot's fit at the start is tested on a
+         * map of the box around it; e.g. for a sweep before its first mission). Does not throw.
          */
         static std::string check(const World &world, const MissionOptions &options);
         ~ExplorationMission();
@@ -68,7 +69,10 @@ namespace errt
         const MissionLog &log() const { return log_; }
         /** @brief The discoverable voxels of this world from this start (coverage's denominator). */
         const DiscoverableSpace &discoverable() const { return *discoverable_; }
-        /** @brief The discovery simulator: nothing known before run(), its knownMap() is the final map after it. */
+        /**
+         * @brief The discovery simulator: nothing known before the first run(), its knownMap() is the final map
+         * after it. A second run() starts from a new simulator (references taken before it are then invalid).
+         */
         const DiscoverySimulator &discovery() const { return *discovery_; }
 
     private:
@@ -78,5 +82,6 @@ namespace errt
         std::shared_ptr<const DiscoverableSpace> discoverable_;
         std::unique_ptr<DiscoverySimulator> discovery_;
         MissionLog log_;
+        bool ran_{false};  ///< run() was called (its next call starts from a fresh discovery simulator)
     };
 }  // namespace errt

@@ -1,6 +1,7 @@
 // The tuning file `errt explore` writes next to a mission's results (tuning.yaml) reads back to the options the
 // mission ran with.
 
+#include "CliError.h"
 #include "MissionConfig.h"
 #include "PlannerConfig.h"
 #include "YamlFields.h"
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -159,6 +161,60 @@ TEST(TuningFile, EveryKeyReadsBackExactly)
     const errt::MissionOptions loaded = loadTuning("every_key.yaml", text);
     expectSameOptions(options, loaded);
     EXPECT_EQ(tuningText(loaded), text);
+}
+
+namespace
+{
+    /** The keys the loader knows, as its unknown-key error lists them ("...; known keys: a, b, c"). */
+    std::set<std::string> knownKeys(const std::string &name, const std::string &text)
+    {
+        try
+        {
+            loadTuning(name, text);
+        }
+        catch (const errt::cli::CliError &e)
+        {
+            const std::string message = e.what();
+            const std::size_t at = message.find("known keys: ");
+            if (at == std::string::npos)
+                return {};
+            std::set<std::string> keys;
+            std::istringstream list(message.substr(at + 12));
+            std::string key;
+            while (std::getline(list, key, ','))
+                keys.insert(key.substr(key.find_first_not_of(' ')));
+            return keys;
+        }
+        return {};
+    }
+
+    /** The keys written at @p indent (0: the top level, 2: the mission section). */
+    std::set<std::string> writtenKeys(const std::string &text, std::size_t indent)
+    {
+        std::set<std::string> keys;
+        std::istringstream lines(text);
+        std::string line;
+        while (std::getline(lines, line))
+        {
+            const std::size_t first = line.find_first_not_of(' ');
+            if (first != indent || line[first] == '#' || line.find(':') == std::string::npos)
+                continue;
+            keys.insert(line.substr(first, line.find(':') - first));
+        }
+        return keys;
+    }
+}  // namespace
+
+TEST(TuningFile, EveryKeyTheLoaderKnowsIsWritten)
+{
+    // A key added to the loader (PlannerConfig.cpp, MissionConfig.cpp) but not to the writer fails here.
+    const std::string text = tuningText(errt::MissionOptions());
+    const std::set<std::string> top = knownKeys("unknown_top.yaml", "zz_unknown: 1\n");
+    const std::set<std::string> mission = knownKeys("unknown_mission.yaml", "mission:\n  zz_unknown: 1\n");
+    ASSERT_GT(top.size(), 20u);
+    ASSERT_GT(mission.size(), 10u);
+    EXPECT_EQ(writtenKeys(text, 0), top);
+    EXPECT_EQ(writtenKeys(text, 2), mission);
 }
 
 TEST(TuningFile, ThePresetsAndTheDefaultsReadBackExactly)

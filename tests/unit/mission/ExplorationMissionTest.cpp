@@ -177,10 +177,17 @@ TEST(ExplorationMission, TheDiscoveryIsThereBeforeTheFirstRun)
     // discovery() dereferenced a null pointer before run().
     const errt::World world = twoRooms();
     errt::ExplorationMission mission(world, fastOptions());
-    EXPECT_EQ(mission.discovery().knownCount(), 0u);
-    EXPECT_EQ(mission.discovery().coverage(), 0.0);
-    mission.run();
-    EXPECT_GT(mission.discovery().knownCount(), 0u);
+    const errt::DiscoverySimulator &before = mission.discovery();
+    EXPECT_EQ(before.knownCount(), 0u);
+    EXPECT_EQ(before.coverage(), 0.0);
+    const errt::MissionSummary first = mission.run();
+    EXPECT_GT(before.knownCount(), 0u);  // the same simulator: the reference stays valid through the first run
+    EXPECT_EQ(before.coverage(), first.coverageFinal);
+    // A second run starts from nothing known again and flies the same mission.
+    const errt::MissionSummary second = mission.run();
+    EXPECT_EQ(second.coverageFinal, first.coverageFinal);
+    EXPECT_EQ(second.distance, first.distance);
+    EXPECT_EQ(second.flightTime, first.flightTime);
 }
 
 TEST(ExplorationMission, BadInputIsAClearError)
