@@ -145,8 +145,11 @@ void errt::ERRT::readInheritedParamsStrictly()
 {
     using Kind = InheritedRange::Kind;
     const std::map<std::string, ob::GenericParamPtr> inherited = params_.getParams();
-    for (const auto &[name, original] : inherited)
+    for (const auto &entry : inherited)
     {
+        // Copies, not structured bindings: C++17 lambdas cannot capture those (clang refuses).
+        const std::string name = entry.first;
+        const ob::GenericParamPtr original = entry.second;
         const InheritedRange r = inheritedRange(name, original->getRangeSuggestion());
         const auto set = [name, original, r](const std::string &text) {
             std::string value;
