@@ -68,8 +68,19 @@ namespace
             Whole,
             Real
         } kind;
-        double low, high;
-        const char *suggestion;
+        double low, high;        ///< the accepted interval
+        bool zeroToo;            ///< 0 is accepted as well (range: RRT*'s automatic range)
+        const char *suggestion;  ///< the range suggestion (null: OMPL's is kept)
+
+        bool accepts(double v) const { return (v >= low && v <= high) || (zeroToo && v == 0.0); }
+
+        std::string interval() const
+        {
+            if (low == -std::numeric_limits<double>::max())
+                return "a finite number";
+            return std::string(zeroToo ? "0 (automatic) or " : "") + "in [" + errt::detail::parameterText(low) + ", " +
+                   errt::detail::parameterText(high) + "]";
+        }
     };
 
     /**
@@ -81,19 +92,19 @@ namespace
         using Kind = InheritedRange::Kind;
         constexpr double kWholeMax = 4294967295.0;
         if (name == "range")  // 0: RRT*'s automatic range; else ExplorationParameters' interval
-            return {Kind::Real, 0.0, 1000.0, "0.:0.01:1000."};
+            return {Kind::Real, 0.01, 1000.0, true, "0.:0.01:1000."};
         if (name == "goal_bias")
-            return {Kind::Real, 0.0, 1.0, "0.:.05:1."};
+            return {Kind::Real, 0.0, 1.0, false, "0.:.05:1."};
         if (name == "prune_threshold")
-            return {Kind::Real, 0.0, 1.0, "0.:.01:1."};
+            return {Kind::Real, 0.0, 1.0, false, "0.:.01:1."};
         if (name == "rewire_factor")  // below 1 RRT* loses asymptotic optimality
-            return {Kind::Real, 1.0, 100.0, "1.:0.01:100."};
+            return {Kind::Real, 1.0, 100.0, false, "1.:0.01:100."};
         if (name == "number_sampling_attempts" || name == "ordering_batch_size")
-            return {Kind::Whole, 1.0, kWholeMax, "1:1:4294967295"};
+            return {Kind::Whole, 1.0, kWholeMax, false, "1:1:4294967295"};
         if (suggestion == "0,1")
-            return {Kind::Switch, 0.0, 1.0, "0,1"};
+            return {Kind::Switch, 0.0, 1.0, false, "0,1"};
         // A parameter of a later OMPL: a finite real number, its suggestion kept.
-        return {Kind::Real, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), nullptr};
+        return {Kind::Real, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), false, nullptr};
     }
 }  // namespace
 
@@ -152,34 +163,35 @@ void errt::ERRT::readInheritedParamsStrictly()
         const ob::GenericParamPtr original = entry.second;
         const InheritedRange r = inheritedRange(name, original->getRangeSuggestion());
         const auto set = [name, original, r](const std::string &text) {
+            // The value read strictly, then handed to RRT*'s own parameter in the text it reads back exactly.
             std::string value;
+            double v = 0.0;
             if (r.kind == Kind::Switch)
                 value = detail::parameterText(detail::parseParameter<bool>(name, text));
+            else if (r.kind == Kind::Whole)
+            {
+                const std::uint64_t n = detail::parseParameter<std::uint64_t>(name, text);
+                v = static_cast<double>(n);
+                value = detail::parameterText(n);
+            }
             else
             {
-                const double v = r.kind == Kind::Whole
-                                     ? static_cast<double>(detail::parseParameter<std::uint64_t>(name, text))
-                                     : detail::parseParameter<double>(name, text);
-                if (!(v >= r.low && v <= r.high) || (name == "range" && v > 0.0 && v < 0.01))
-                    throw std::invalid_argument(
-                        "ERRT: parameter '" + name + "' is " + detail::parameterText(v) + "; it must be " +
-                        (name == "range" ? std::string("0 (automatic) or in [0.01, 1000]")
-                         : r.low == -std::numeric_limits<double>::max()
-                             ? std::string("a finite number")
-                             : "in [" + detail::parameterText(r.low) + ", " + detail::parameterText(r.high) + "]"));
-                value = r.kind == Kind::Whole ? detail::parameterText(static_cast<std::uint64_t>(v))
-                                              : detail::parameterText(v);
+                v = detail::parseParameter<double>(name, text);
+                value = detail::parameterText(v);
             }
-            bool set = false;
+            if (r.kind != Kind::Switch && !r.accepts(v))
+                throw std::invalid_argument("ERRT: parameter '" + name + "' is " + detail::parameterText(v) +
+                                            "; it must be " + r.interval());
+            bool accepted = false;
             try
             {
-                set = original->setValue(value);
+                accepted = original->setValue(value);
             }
             catch (const std::exception &e)  // OMPL's conversion throws std::runtime_error for some texts
             {
                 throw std::invalid_argument("parameter '" + name + "': " + e.what());
             }
-            if (!set)
+            if (!accepted)
                 throw std::invalid_argument("parameter '" + name + "': RRT* refused '" + value + "'");
         };
         const std::string suggestion = r.suggestion != nullptr ? r.suggestion : original->getRangeSuggestion();

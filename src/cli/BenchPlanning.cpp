@@ -297,11 +297,11 @@ namespace
         };
         requireDistinct(args.planners, "--planners");
         requireDistinct(args.snapshots, "--snapshots");
-        // OMPL's global seed (the log's "random seed" line) from the run's seed; every random choice of a run is
-        // seeded in the pre-run event below.
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(args.plannerOptions.parameters().seed));
 
         errt::ExplorationProblem::Parameters parameters = args.plannerOptions.parameters();
+        // OMPL's global seed (the log's "random seed" line) from the run's seed; every random choice of a run is
+        // seeded in the pre-run event below.
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
         parameters.planner = errt::ExplorationPlanner::ERRT;
         const std::string invalid = parameters.validate();
         errt::cli::require(invalid.empty(), invalid);

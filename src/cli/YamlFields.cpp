@@ -175,11 +175,14 @@ double errt::cli::yamlDegrees(double radians)
     double best = product;
     std::size_t bestLength = std::numeric_limits<std::size_t>::max();
     for (const double c : candidates)
-        if (yamlRadians(c) == radians && yamlNumberText(c).size() < bestLength)
+    {
+        const std::size_t length = yamlNumberText(c).size();
+        if (yamlRadians(c) == radians && length < bestLength)
         {
             best = c;
-            bestLength = yamlNumberText(c).size();
+            bestLength = length;
         }
+    }
     return best;
 }
 
