@@ -14,6 +14,7 @@
 #include "IntegerOption.h"
 #include "MissionConfig.h"
 #include "MissionOutputs.h"
+#include "StopSignal.h"
 #include "WorldSource.h"
 
 #include <errt/Exception.h>
@@ -661,6 +662,21 @@ namespace
         return written;
     }
 
+    /** bench.json of a `bench exploration` folder: the sweep, the shard and the runs it holds (@p stoppedBy: the
+     *  signal that cut the sweep short, or empty). */
+    void writeBenchJson(const fs::path &path, const Sweep &sweep, const std::string &shard, std::size_t runsHere,
+                        const std::string &stoppedBy)
+    {
+        nlohmann::json bench;
+        bench["sweep"] = sweep.toJson();
+        bench["shard"] = shard;
+        bench["runs_total"] = sweep.size();
+        bench["runs_here"] = runsHere;
+        if (!stoppedBy.empty())
+            bench["stopped_by"] = stoppedBy;
+        writeText(path, bench.dump(2) + "\n");
+    }
+
     /** The rows of one finished run for runs.csv. */
     std::vector<std::string> runRow(const Sweep &sweep, const Run &r, const errt::MissionSummary &s, double wall)
     {
@@ -805,14 +821,7 @@ namespace
         createFolder(args.out);
         removeEarlierReport(args.out, true);
         const fs::path root(args.out);
-        {
-            nlohmann::json bench;
-            bench["sweep"] = sweep.toJson();
-            bench["shard"] = args.shard;
-            bench["runs_total"] = sweep.size();
-            bench["runs_here"] = selected.size();
-            writeText(root / "bench.json", bench.dump(2) + "\n");
-        }
+        writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), "");
         std::ofstream runsOut(root / "runs.csv"), coverageOut(root / "coverage.csv");
         if (!runsOut || !coverageOut)
             throw CliError("cannot write runs.csv and coverage.csv in " + args.out);
@@ -822,6 +831,8 @@ namespace
         CsvTable table;
         table.header = runsHeader();
         const bool tty = isatty(fileno(stderr)) != 0;
+        // Ctrl-C (or SIGTERM) stops the mission under way; the runs finished before it are kept and reported.
+        const errt::cli::StopSignal stop;
         if (!args.quiet)
             std::cerr << "errt bench exploration: " << selected.size() << " of " << sweep.size() << " runs (shard "
                       << args.shard << ") into " << args.out << std::endl;
@@ -846,12 +857,14 @@ namespace
                               << s.missionTime << " s  coverage " << std::setw(5) << 100.0 * s.coverageFinal << " %   "
                               << std::flush;
                 };
-                summary = mission->run(progress);
+                summary = mission->run(progress, [&stop] { return stop.received(); });
             }
             catch (const errt::Exception &e)
             {
                 throw CliError(head.str() + ": " + e.what());
             }
+            if (summary.outcome == errt::MissionSummary::Outcome::Stopped)
+                break;  // a mission cut short is not a run of the sweep: not in runs.csv
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
             auto row = runRow(sweep, r, summary, wall);
@@ -908,9 +921,20 @@ namespace
         }
         runsOut.close();
         coverageOut.close();
+        if (stop.received())
+        {
+            if (tty && !args.quiet)
+                std::cerr << std::endl;
+            // The folder holds the finished runs only; `bench merge` names the missing ones.
+            writeBenchJson(root / "bench.json", sweep, args.shard, table.rows.size(), stop.name());
+        }
         const std::string written = writeReport(args.out, sweep, table, !args.noPlots);
-        std::cout << "errt bench exploration: " << selected.size() << " runs; " << written << " in " << args.out << "/"
-                  << std::endl;
+        std::cout << "errt bench exploration: " << table.rows.size() << " runs; " << written << " in " << args.out
+                  << "/" << std::endl;
+        if (stop.received())
+            throw CliError(std::string("stopped by ") + stop.name() + " after " + std::to_string(table.rows.size()) +
+                               " of " + std::to_string(selected.size()) + " runs; they are in " + args.out + "/",
+                           stop.exitStatus());
     }
 
     // ---------------------------------------------------------------------------------------------------------

@@ -18,6 +18,7 @@ add_executable(errt_cli
   MissionConfig.cpp
   MissionOutputs.cpp
   ExploreCommand.cpp
+  StopSignal.cpp
   BenchPlanning.cpp
   BenchCommand.cpp
   BenchExploration.cpp

@@ -6,6 +6,7 @@
 #include "IntegerOption.h"
 #include "MissionOutputs.h"
 #include "MissionConfig.h"
+#include "StopSignal.h"
 #include "WorldSource.h"
 
 #include <errt/Exception.h>
@@ -140,7 +141,9 @@ namespace
                  << log.plans.back().times.total << " s (" << errt::toString(log.plans.back().outcome) << ")";
             std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
         };
-        const errt::MissionSummary summary = mission->run(progress);
+        // From here on, Ctrl-C (or SIGTERM) stops the mission at its next step, and what it has is written.
+        const errt::cli::StopSignal stop;
+        const errt::MissionSummary summary = mission->run(progress, [&stop] { return stop.received(); });
         if (tty && !args.quiet)
             std::cerr << std::endl;
 
@@ -188,6 +191,10 @@ namespace
                   << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
         if (!plotError.empty())
             std::cerr << "errt explore: warning: no pictures: " << plotError << std::endl;
+        if (stop.received())
+            throw errt::cli::CliError(
+                std::string("stopped by ") + stop.name() + "; the results so far are in " + out + "/",
+                stop.exitStatus());
     }
 }  // namespace
 

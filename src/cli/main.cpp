@@ -87,7 +87,7 @@ int main(int argc, char **argv)
     catch (const errt::cli::CliError &e)
     {
         std::cerr << "errt: error: " << e.what() << std::endl;
-        return 2;
+        return e.exitStatus();
     }
     catch (const std::exception &e)
     {

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -121,7 +122,7 @@ errt::ExplorationMission::ExplorationMission(const World &world, const MissionOp
 
 errt::ExplorationMission::~ExplorationMission() = default;
 
-errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
+errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, const StopRequest &stopRequested)
 {
     using Clock = std::chrono::steady_clock;
     const auto &params = options_.planner;
@@ -324,6 +325,15 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress)
     double nextCoverage = options_.coveragePeriod;
     while (!done)
     {
+        if (stopRequested && stopRequested())
+        {
+            summary.outcome = MissionSummary::Outcome::Stopped;
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(1) << "stopped on request at " << missionTime()
+                << " s of mission time";
+            summary.message = out.str();
+            break;
+        }
         if (missionTime() >= options_.timeLimit)
         {
             summary.outcome = MissionSummary::Outcome::TimeLimit;

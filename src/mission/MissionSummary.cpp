@@ -12,6 +12,8 @@ const char *errt::toString(MissionSummary::Outcome outcome)
             return "collision";
         case MissionSummary::Outcome::Stalled:
             return "stalled";
+        case MissionSummary::Outcome::Stopped:
+            return "stopped";
     }
     return "unknown";
 }

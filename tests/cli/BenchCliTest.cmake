@@ -116,6 +116,32 @@ elseif(CASE STREQUAL "outputs")
   if(NOT EXISTS "${WORK}/plain/runs/keep.txt")
     message(FATAL_ERROR "a sweep into a folder without bench.json removed its runs/")
   endif()
+elseif(CASE STREQUAL "stopped_by_signal")
+  # SIGTERM once the first run is reported: the second mission is cut short and not kept; the first run is, with
+  # its report; bench.json says how many runs the folder holds and why; `bench merge` takes the folder. On the
+  # built-in cave, whose missions take seconds (the two rooms might be done before the signal arrives).
+  execute_process(COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/StopWithSignal.sh" TERM "^run 1 of 2 .*: complete" "${WORK}"
+                          "${ERRT}" bench exploration --runs 2 --planners errt --tunings greedy --worlds cave
+                          --no-plots --out "${WORK}/b"
+                  OUTPUT_VARIABLE status TIMEOUT ${TIMEOUT})
+  file(READ "${WORK}/stderr.txt" err)
+  expect_match("${status}" "^exit 143\n$")
+  expect_match("${err}" "errt: error: stopped by SIGTERM after 1 of 2 runs; they are in ${WORK}/b/\n$")
+  file(STRINGS "${WORK}/b/runs.csv" rows)
+  list(LENGTH rows lines)
+  if(NOT lines EQUAL 2)
+    message(FATAL_ERROR "runs.csv holds ${lines} lines, expected the header and the first run:\n${rows}")
+  endif()
+  file(READ "${WORK}/b/bench.json" bench)
+  string(JSON here GET "${bench}" runs_here)
+  string(JSON by GET "${bench}" stopped_by)
+  if(NOT here EQUAL 1 OR NOT by STREQUAL "SIGTERM")
+    message(FATAL_ERROR "bench.json: runs_here ${here}, stopped_by ${by}: expected 1, SIGTERM")
+  endif()
+  file(READ "${WORK}/b/summary.md" summary)
+  expect_match("${summary}" "1 of 2 runs")
+  run(ok bench merge "${WORK}/b" --no-plots --out "${WORK}/m")
+  expect_match("${ERR}" "1 of 2 runs are missing: 1 \\(errt greedy cave seed 2\\)")
 elseif(CASE STREQUAL "bad_shard")
   foreach(shard 0/2 3/2 x 1/0 2)
     run("--shard '${shard}': expected I/N" bench exploration ${SWEEP} --shard ${shard} --out "${WORK}/x")

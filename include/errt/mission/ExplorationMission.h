@@ -30,8 +30,8 @@ namespace errt
      * - Planning takes no simulated time: the vehicle is frozen while the planner runs, and the call's time is
      *   charged to the mission clock (see MissionOptions::planningCharge).
      * - Ends Complete when the planner reports that no candidate goal exists anywhere, TimeLimit, Collision at the
-     *   first contact, or Stalled. The planner never makes the mission hang: every call is bounded by its
-     *   iterations, and the loop by the time limit.
+     *   first contact, Stalled, or Stopped when the caller asks for it (run()'s stop request). The planner never
+     *   makes the mission hang: every call is bounded by its iterations, and the loop by the time limit.
      *
      * Deterministic: the same world, options and seed give the same trajectory, log and summary (apart from the
      * measured wall-clock figures; with a fixed planningCharge every mission time is reproducible too).
@@ -41,6 +41,11 @@ namespace errt
     public:
         /** @brief Called after every planning call with the log so far and the summary so far. */
         using Progress = std::function<void(const MissionLog &, const MissionSummary &)>;
+        /**
+         * @brief Asked between control steps and between planning calls: true ends the mission as Stopped, with
+         * its log and summary up to that moment (e.g. a command line's Ctrl-C).
+         */
+        using StopRequest = std::function<bool()>;
 
         /**
          * @brief A mission in @p world with @p options.
@@ -56,8 +61,12 @@ namespace errt
         static std::string check(const World &world, const MissionOptions &options);
         ~ExplorationMission();
 
-        /** @brief Run the mission to its end; @p progress (optional) is called after every planning call. */
-        MissionSummary run(const Progress &progress = {});
+        /**
+         * @brief Run the mission to its end; @p progress (optional) is called after every planning call, and
+         * @p stopRequested (optional) before every control step and planning call. A stop takes effect once the
+         * planning call under way (if any) has returned.
+         */
+        MissionSummary run(const Progress &progress = {}, const StopRequest &stopRequested = {});
 
         /** @brief The world. */
         const World &world() const { return world_; }

@@ -21,6 +21,7 @@ namespace errt
             TimeLimit,  ///< the time limit came first
             Collision,  ///< the vehicle touched the ground truth (a failure)
             Stalled,    ///< goals exist, but repeated plans reached none (or the start stayed invalid)
+            Stopped,    ///< the caller asked the mission to stop (ExplorationMission::run's stop request)
         };
 
         Outcome outcome{Outcome::Stalled};  ///< see Outcome
@@ -53,6 +54,6 @@ namespace errt
         std::size_t collisions{0};  ///< contacts with the ground truth (0 unless Outcome::Collision)
     };
 
-    /** @brief "complete", "time_limit", "collision" or "stalled". */
+    /** @brief "complete", "time_limit", "collision", "stalled" or "stopped". */
     const char *toString(MissionSummary::Outcome outcome);
 }  // namespace errt

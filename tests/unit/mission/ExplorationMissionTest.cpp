@@ -172,6 +172,50 @@ TEST(ExplorationMission, StopsAtTheTimeLimit)
     EXPECT_TRUE(std::isnan(s.timeTo100));
 }
 
+TEST(ExplorationMission, AStopRequestEndsTheMissionWithWhatItHasSoFar)
+{
+    errt::ExplorationMission full(twoRooms(), fastOptions());
+    const errt::MissionSummary whole = full.run();
+    ASSERT_EQ(whole.outcome, errt::MissionSummary::Outcome::Complete);
+    ASSERT_GT(full.log().plans.size(), 3u);
+
+    // Stopped once the third plan is in the log: the same mission up to there.
+    errt::ExplorationMission mission(twoRooms(), fastOptions());
+    std::size_t asked = 0;
+    const errt::MissionSummary s = mission.run({}, [&] {
+        ++asked;
+        return mission.log().plans.size() >= 3;
+    });
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Stopped);
+    EXPECT_STREQ(errt::toString(s.outcome), "stopped");
+    EXPECT_NE(s.message.find("stopped on request"), std::string::npos) << s.message;
+    ASSERT_EQ(mission.log().plans.size(), 3u);
+    EXPECT_EQ(s.planningCalls, 3u);
+    EXPECT_LT(s.coverageFinal, whole.coverageFinal);
+    EXPECT_LT(s.missionTime, whole.missionTime);
+    EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
+    // Asked before every control step (and planning call) so far.
+    EXPECT_GE(static_cast<double>(asked), s.flightTime / fastOptions().controlPeriod);
+    const auto &a = mission.log().trajectory, &b = full.log().trajectory;
+    ASSERT_GE(a.size(), 2u);
+    ASSERT_LE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        ASSERT_EQ(a[i].position, b[i].position) << "trajectory sample " << i;
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_EQ(mission.log().plans[i].time, full.log().plans[i].time);
+    EXPECT_EQ(mission.log().coverage.back().time, s.missionTime);
+
+    // Stopped before anything: the start's figures, no plan.
+    errt::ExplorationMission at(twoRooms(), fastOptions());
+    const errt::MissionSummary none = at.run({}, [] { return true; });
+    EXPECT_EQ(none.outcome, errt::MissionSummary::Outcome::Stopped);
+    EXPECT_EQ(none.planningCalls, 0u);
+    EXPECT_EQ(none.missionTime, 0.0);
+    EXPECT_GT(none.coverageFinal, 0.0);  // what the start sees
+    EXPECT_EQ(at.log().coverage.size(), 1u);
+    EXPECT_EQ(at.log().trajectory.size(), 1u);
+}
+
 TEST(ExplorationMission, TheDiscoveryIsThereBeforeTheFirstRun)
 {
     // discovery() dereferenced a null pointer before run().
