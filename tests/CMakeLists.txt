@@ -154,7 +154,7 @@ errt_add_test(test_robustness unit/robustness/RobustnessTest.cpp)
 foreach(case plan_nonfinite_start plan_bad_bounds plan_bad_counts plan_unknown_planner plan_bad_map_file
              plan_start_in_obstacle plan_fully_known plan_determinism explore_nonfinite_start explore_bad_resolution
              explore_bad_time_limit explore_unknown_planner explore_bad_world_file nmpc_bad_path nmpc_bad_state
-             nmpc_bad_config world_bad_input bench_bad_input bad_integers)
+             nmpc_bad_config world_bad_input bench_bad_input bad_integers output_failures)
   add_test(NAME cli_robustness_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_robustness_${case} -DCASE=${case}

@@ -14,6 +14,7 @@
 #include "IntegerOption.h"
 #include "MissionConfig.h"
 #include "MissionOutputs.h"
+#include "OutputFiles.h"
 #include "StopSignal.h"
 #include "WorldSource.h"
 
@@ -313,12 +314,16 @@ namespace
                 worldLabels.push_back(sourceLabel(w, {"cave"}));
             const auto unique = [](const std::vector<std::string> &names, const std::string &option) {
                 std::set<std::string> seen;
+                std::map<std::string, std::string> folders;  // --keep-runs folder label -> name
                 for (const auto &n : names)
                 {
                     require(!n.empty() && n.find_first_of(",\"\n\r") == std::string::npos,
                             option + ": the name '" + n + "' is empty or holds a comma or a quote");
                     require(seen.insert(n).second,
                             option + ": the name '" + n + "' appears twice (files are named by their stem)");
+                    const auto [it, fresh] = folders.emplace(fileLabel(n), n);
+                    require(fresh, option + ": the names '" + it->second + "' and '" + n +
+                                       "' give the same file name '" + it->first + "' (run folders, figures)");
                 }
             };
             unique(planners, "--planners");
@@ -598,23 +603,6 @@ namespace
     // ---------------------------------------------------------------------------------------------------------
     // Output folder
 
-    void writeText(const fs::path &path, const std::string &text)
-    {
-        std::ofstream out(path);
-        out << text;
-        out.close();
-        if (!out)
-            throw CliError("cannot write " + path.string());
-    }
-
-    void createFolder(const std::string &dir)
-    {
-        std::error_code ec;
-        fs::create_directories(dir, ec);
-        if (ec)
-            throw CliError("cannot create the output folder " + dir + ": " + ec.message());
-    }
-
     /**
      * Removes what an earlier sweep wrote into @p dir and this one may not write again: summary.md and the figures
      * (a failed or figure-less sweep must not leave another sweep's report next to its runs.csv), and with
@@ -644,7 +632,7 @@ namespace
     /** summary.md and the figures from the rows; returns a line naming what was written. */
     std::string writeReport(const std::string &dir, const Sweep &sweep, const CsvTable &runs, bool plots)
     {
-        writeText(fs::path(dir) / "summary.md", summaryMarkdown(sweep, runs));
+        errt::cli::writeTextFile(fs::path(dir) / "summary.md", summaryMarkdown(sweep, runs));
         std::string written = "runs.csv, coverage.csv, summary.md";
         if (!plots)
             return written;
@@ -674,7 +662,7 @@ namespace
         bench["runs_here"] = runsHere;
         if (!stoppedBy.empty())
             bench["stopped_by"] = stoppedBy;
-        writeText(path, bench.dump(2) + "\n");
+        errt::cli::writeTextFile(path, bench.dump(2) + "\n");
     }
 
     /** The rows of one finished run for runs.csv. */
@@ -818,15 +806,16 @@ namespace
             if (i % shardCount == shardIndex - 1)
                 selected.push_back(sweep.run(i));
 
-        createFolder(args.out);
+        errt::cli::createOutputFolder(args.out);
         removeEarlierReport(args.out, true);
         const fs::path root(args.out);
         writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), "");
-        std::ofstream runsOut(root / "runs.csv"), coverageOut(root / "coverage.csv");
-        if (!runsOut || !coverageOut)
-            throw CliError("cannot write runs.csv and coverage.csv in " + args.out);
+        std::ofstream runsOut = errt::cli::openOutputFile(root / "runs.csv");
+        std::ofstream coverageOut = errt::cli::openOutputFile(root / "coverage.csv");
         runsOut << csvLine(runsHeader()) << '\n' << std::flush;
         coverageOut << csvLine(coverageHeader()) << '\n' << std::flush;
+        if (!runsOut || !coverageOut)
+            throw CliError("error while writing runs.csv or coverage.csv in " + args.out);
 
         CsvTable table;
         table.header = runsHeader();
@@ -919,8 +908,8 @@ namespace
                           << (tty ? "          " : "") << std::endl;
             }
         }
-        runsOut.close();
-        coverageOut.close();
+        errt::cli::closeOutputFile(runsOut, root / "runs.csv");
+        errt::cli::closeOutputFile(coverageOut, root / "coverage.csv");
         if (stop.received())
         {
             if (tty && !args.quiet)
@@ -1025,7 +1014,7 @@ namespace
             }
         }
 
-        createFolder(args.out);
+        errt::cli::createOutputFolder(args.out);
         removeEarlierReport(args.out, false);  // the runs/ of an input folder stay
         const fs::path root(args.out);
         CsvTable table;
@@ -1040,15 +1029,15 @@ namespace
             for (const auto &sample : coverage[index])
                 coverageText << csvLine(sample) << '\n';
         }
-        writeText(root / "runs.csv", runsText.str());
-        writeText(root / "coverage.csv", coverageText.str());
+        errt::cli::writeTextFile(root / "runs.csv", runsText.str());
+        errt::cli::writeTextFile(root / "coverage.csv", coverageText.str());
         {
             nlohmann::json bench;
             bench["sweep"] = sweepJson;
             bench["merged_from"] = args.inputs;
             bench["runs_total"] = sweep->size();
             bench["runs_here"] = runs.size();
-            writeText(root / "bench.json", bench.dump(2) + "\n");
+            errt::cli::writeTextFile(root / "bench.json", bench.dump(2) + "\n");
         }
         if (runs.size() < sweep->size())
         {

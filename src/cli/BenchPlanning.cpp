@@ -16,6 +16,7 @@
 #include "BenchPlanning.h"
 
 #include "CliError.h"
+#include "OutputFiles.h"
 #include "DataDirectories.h"
 #include "IntegerOption.h"
 #include "PlannerOptions.h"
@@ -44,6 +45,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -188,6 +190,17 @@ namespace
                 throw errt::cli::CliError("--index: " + file + ":" +
                                           (e.mark.line >= 0 ? std::to_string(e.mark.line + 1) : line) + ": " + e.msg);
             }
+            // The name is part of a file name (planning_<name>.log) and of the database's experiment names.
+            const bool fileName =
+                !s.name.empty() && s.name != "." && s.name != ".." &&
+                std::all_of(s.name.begin(), s.name.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
+                });
+            errt::cli::require(fileName, "--index: " + file + ":" + line + ": snapshot name '" + s.name +
+                                             "' must be letters, digits, '_', '-' or '.' (it names its log file)");
+            for (const Snapshot &earlier : out)
+                errt::cli::require(earlier.name != s.name,
+                                   "--index: " + file + ":" + line + ": snapshot name '" + s.name + "' is used twice");
             out.push_back(s);
         }
         return out;
@@ -349,12 +362,12 @@ namespace
         for (const Snapshot &snapshot : chosen)
             buildSetup(snapshot);
 
+        errt::cli::createOutputFolder(args.out);
         std::error_code ec;
-        fs::create_directories(args.out, ec);
-        errt::cli::require(!ec && fs::is_directory(args.out), "--out: cannot create directory '" + args.out + "'");
         // An earlier benchmark's database must not sit next to this one's logs (--no-database, no tool, failure).
         const std::string db = (fs::path(args.out) / "planning.db").string();
         fs::remove(db, ec);
+        fs::remove(fs::path(args.out) / "statistics.log", ec);  // the tool's output of that database
 
         std::vector<std::string> logs;
         for (const Snapshot &snapshot : chosen)
@@ -494,7 +507,13 @@ namespace
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
             const std::string log = (fs::path(args.out) / ("planning_" + snapshot.name + ".log")).string();
-            errt::cli::require(benchmark.saveResultsToFile(log.c_str()), "--out: cannot write '" + log + "'");
+            {
+                // Through a stream of ours: saveResultsToFile() writes elsewhere when the file cannot be opened,
+                // and does not check the writes.
+                std::ofstream out = errt::cli::openOutputFile(log);
+                errt::cli::require(benchmark.saveResultsToStream(out), "--out: cannot write '" + log + "'");
+                errt::cli::closeOutputFile(out, log);
+            }
             logs.push_back(log);
             std::cout << "log " << log << "\n";
             printSummary(benchmark.getRecordedExperimentData(), std::cout);

@@ -19,6 +19,7 @@ add_executable(errt_cli
   MissionOutputs.cpp
   ExploreCommand.cpp
   StopSignal.cpp
+  OutputFiles.cpp
   BenchPlanning.cpp
   BenchCommand.cpp
   BenchExploration.cpp

@@ -6,6 +6,7 @@
 #include "IntegerOption.h"
 #include "MissionOutputs.h"
 #include "MissionConfig.h"
+#include "OutputFiles.h"
 #include "StopSignal.h"
 #include "WorldSource.h"
 

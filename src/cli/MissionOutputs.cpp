@@ -1,4 +1,5 @@
 #include "MissionOutputs.h"
+#include "OutputFiles.h"
 
 #include "CliError.h"
 #include "DataDirectories.h"
@@ -32,22 +33,6 @@ namespace
         return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     }
 
-    std::ofstream openFile(const std::filesystem::path &path)
-    {
-        std::ofstream out(path);
-        if (!out)
-            throw errt::cli::CliError("cannot write " + path.string());
-        out << std::setprecision(9);
-        return out;
-    }
-
-    void closeFile(std::ofstream &out, const std::filesystem::path &path)
-    {
-        out.close();
-        if (!out)
-            throw errt::cli::CliError("error while writing " + path.string());
-    }
-
     /** Top-down view of the known map: per (x, y) column of the world, the numbers of free, occupied and unknown
      *  voxels known at the end. */
     void writeTopDown(const std::filesystem::path &path, const errt::ExplorationMission &mission)
@@ -59,7 +44,7 @@ namespace
         const Eigen::Vector3d lo = world.bounds().min;
         // Voxel centres of the world: the first centre at or above the lower bound.
         const Eigen::Vector3d first = ((lo / res).array().floor() + 0.5).matrix() * res;
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         out << "x,y,free,occupied,unknown,truth_free\n";
         for (int ix = 0; ix < dims.x(); ++ix)
             for (int iy = 0; iy < dims.y(); ++iy)
@@ -80,7 +65,7 @@ namespace
                 }
                 out << x << ',' << y << ',' << nFree << ',' << nOcc << ',' << nUnknown << ',' << nTruthFree << '\n';
             }
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
 }  // namespace
 
@@ -117,14 +102,6 @@ nlohmann::json errt::cli::summaryJson(const MissionSummary &s)
     return j;
 }
 
-void errt::cli::createOutputFolder(const std::string &dir)
-{
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec)
-        throw CliError("cannot create the output folder " + dir + ": " + ec.message());
-}
-
 void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMission &mission,
                                     const MissionSummary &summary, const nlohmann::json &extra)
 {
@@ -132,26 +109,21 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     createOutputFolder(dir);
     const fs::path root(dir);
     const MissionLog &log = mission.log();
-    // An earlier mission's pictures must not sit next to this one's results (with --no-plots, or when drawing fails).
-    for (const char *picture : {"coverage.png", "map.png"})
-    {
-        std::error_code ignored;
-        fs::remove(root / picture, ignored);
-    }
+    // An earlier mission's results (a summary.json) are replaced as a whole: its summary goes first, and so do
+    // its pictures (they must not sit next to this mission's results with --no-plots, or when drawing fails); a
+    // folder without a summary.json keeps its pictures. This summary is written last: a folder without one holds
+    // no complete mission (e.g. after a write error).
+    std::error_code ignored;
+    if (fs::exists(root / "summary.json", ignored))
+        for (const char *earlier : {"summary.json", "coverage.png", "map.png"})
+            if (!fs::remove(root / earlier, ignored) && fs::exists(root / earlier, ignored))
+                throw CliError("cannot remove the earlier " + (root / earlier).string() + ": " + ignored.message());
 
-    {
-        nlohmann::json j = summaryJson(summary);
-        j.update(extra);
-        const fs::path path = root / "summary.json";
-        auto out = openFile(path);
-        out << j.dump(2) << '\n';
-        closeFile(out, path);
-    }
     {
         // The tuning the mission ran with, flags and seed included: `--tuning DIR/tuning.yaml` on the same world
         // and start flies the same mission.
         const fs::path path = root / "tuning.yaml";
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         const Eigen::Vector3d &start = mission.start();
         const std::string world = extra.contains("world") && extra["world"].is_string()
                                       ? extra["world"].get<std::string>()
@@ -161,29 +133,29 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
             << yamlNumberText(start.y()) << " " << yamlNumberText(start.z()) << " --resolution "
             << yamlNumberText(mission.world().resolution()) << " --tuning " << path.string() << "\n";
         writeMissionTuning(out, mission.options());
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
     {
         const fs::path path = root / "coverage.csv";
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         out << "time_s,distance_m,coverage,known_voxels\n";
         for (const auto &c : log.coverage)
             out << c.time << ',' << c.distance << ',' << c.coverage << ',' << c.knownVoxels << '\n';
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
     {
         const fs::path path = root / "trajectory.csv";
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         out << "t,flight_t,x,y,z,vx,vy,vz,thrust,roll_ref,pitch_ref\n";
         for (const auto &s : log.trajectory)
             out << s.time << ',' << s.flightTime << ',' << s.position.x() << ',' << s.position.y() << ','
                 << s.position.z() << ',' << s.velocity.x() << ',' << s.velocity.y() << ',' << s.velocity.z() << ','
                 << s.input.x() << ',' << s.input.y() << ',' << s.input.z() << '\n';
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
     {
         const fs::path path = root / "plans.csv";
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         out << "time_s,in_flight,outcome,goals,reached,goal_fallback,rejected_turn,iterations,selected_length_m,"
                "selected_gain,"
                "coverage,total_s,goals_s,tree_s,improve_s,gain_s,nmpc_s,select_s\n";
@@ -193,11 +165,11 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
                 << p.iterations << ',' << p.selectedLength << ',' << p.selectedGain << ',' << p.coverage << ','
                 << p.times.total << ',' << p.times.goals << ',' << p.times.tree << ',' << p.times.improve << ','
                 << p.times.gain << ',' << p.times.nmpc << ',' << p.times.select << '\n';
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
     {
         const fs::path path = root / "candidates.csv";
-        auto out = openFile(path);
+        auto out = errt::cli::openOutputFile(path);
         out << "candidate,selected,point,x,y,z\n";
         const auto &set = log.lastCandidates;
         for (std::size_t i = 0; i < set.paths.size(); ++i)
@@ -207,7 +179,7 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
                 out << i << ',' << (static_cast<int>(i) == set.selected ? 1 : 0) << ',' << k << ',' << p.x() << ','
                     << p.y() << ',' << p.z() << '\n';
             }
-        closeFile(out, path);
+        errt::cli::closeOutputFile(out, path);
     }
     writeTopDown(root / "map_topdown.csv", mission);
     const fs::path mapPath = root / "final_map.bt";
@@ -219,6 +191,14 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     catch (const errt::Exception &e)
     {
         throw CliError(e.what());
+    }
+    {
+        nlohmann::json j = summaryJson(summary);
+        j.update(extra);
+        const fs::path path = root / "summary.json";
+        auto out = errt::cli::openOutputFile(path);
+        out << j.dump(2) << '\n';
+        errt::cli::closeOutputFile(out, path);
     }
 }
 

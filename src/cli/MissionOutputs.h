@@ -13,14 +13,13 @@ namespace errt::cli
     /** @brief The summary as the JSON object of summary.json (NaN figures are null). */
     nlohmann::json summaryJson(const MissionSummary &summary);
 
-    /** @brief Create @p dir (and its parents) if needed. @throws CliError when it cannot be created. */
-    void createOutputFolder(const std::string &dir);
-
     /**
      * @brief Write a finished mission's files into @p dir (created if needed): summary.json, coverage.csv,
      * trajectory.csv, plans.csv, candidates.csv, map_topdown.csv, final_map.bt and tuning.yaml (the mission's
      * options as a tuning file, writeMissionTuning()). @p extra is merged into
-     * summary.json (world, planner, tuning, seed, ...).
+     * summary.json (world, planner, tuning, seed, ...). An earlier mission's summary.json and pictures in @p dir are
+     * removed first (a folder without a summary.json keeps its pictures); summary.json is written last, so a folder
+     * without one holds no complete mission.
      * @throws CliError when a file cannot be written.
      */
     void writeMissionOutputs(const std::string &dir, const ExplorationMission &mission, const MissionSummary &summary,

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -92,6 +94,16 @@ int main(int argc, char **argv)
     catch (const std::exception &e)
     {
         std::cerr << "errt: error: " << e.what() << std::endl;
+        return 1;
+    }
+    // What went to standard output (e.g. `errt plan --json > plan.json`) must have arrived.
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout)
+    {
+        const int error = errno;
+        std::cerr << "errt: error: cannot write to standard output" << (error != 0 ? ": " : "")
+                  << (error != 0 ? std::strerror(error) : "") << std::endl;
         return 1;
     }
     return 0;

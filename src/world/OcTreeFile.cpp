@@ -331,7 +331,8 @@ namespace errt::detail
         std::string ext = std::filesystem::path(path).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
         if (ext != ".bt" && ext != ".ot")
-            throw Exception("World::save: '" + path + "' has extension '" + ext + "'; use .bt (binary) or .ot (full)");
+            throw Exception("cannot write the OctoMap file '" + path + "': the extension is '" + ext +
+                            "'; use .bt (binary) or .ot (full)");
         const bool binary = ext == ".bt";
 
         std::ostringstream os(std::ios::out | std::ios::binary);
@@ -357,15 +358,31 @@ namespace errt::detail
             tree.writeData(os);
         const std::string bytes = os.str();
 
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        // Into a file next to it, renamed over it once complete: a failed write leaves an earlier file as it was.
+        const std::string partial = path + ".partial";
+        const auto fail = [&](const std::string &what) {
+            const std::string why = std::strerror(errno);
+            std::error_code ignored;
+            std::filesystem::remove(partial, ignored);
+            throw Exception("cannot write the OctoMap file '" + path + "': " + what + ": " + why);
+        };
+        errno = 0;
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
         if (!out)
-            throw Exception("World::save: cannot open '" + path + "' for writing: " + std::strerror(errno));
+            fail("cannot open '" + partial + "'");
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         out.flush();
         if (!out)
-            throw Exception("World::save: error while writing '" + path + "': " + std::strerror(errno));
+            fail("error while writing");
         out.close();
         if (out.fail())
-            throw Exception("World::save: error while closing '" + path + "': " + std::strerror(errno));
+            fail("error while closing");
+        std::error_code ec;
+        std::filesystem::rename(partial, path, ec);
+        if (ec)
+        {
+            std::filesystem::remove(partial, ec);
+            throw Exception("cannot write the OctoMap file '" + path + "': cannot rename '" + partial + "' to it");
+        }
     }
 }  // namespace errt::detail

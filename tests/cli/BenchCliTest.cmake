@@ -164,6 +164,11 @@ elseif(CASE STREQUAL "bad_tuning")
   if(EXISTS "${WORK}/y")
     message(FATAL_ERROR "a tuning the missions refuse still created the output folder")
   endif()
+  # Two tunings whose names give one file name: the second's run folders would overwrite the first's.
+  file(WRITE "${WORK}/a b.yaml" "${fast}")
+  file(WRITE "${WORK}/a_b.yaml" "${fast}")
+  run("--tunings: the names 'a b' and 'a_b' give the same file name 'a_b'" bench exploration --worlds
+      "${DATA}/two_rooms.bt" --tunings "${WORK}/a b.yaml,${WORK}/a_b.yaml" --keep-runs --quiet --out "${WORK}/z")
 else()
   message(FATAL_ERROR "unknown case ${CASE}")
 endif()

@@ -225,6 +225,24 @@ elseif(CASE STREQUAL "bad_input")
   run("--index: .*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
       --out "${WORK}/out")
   run("--runs: Value 0 not in range 1 to 1000000 " bench planning --runs 0 --out "${WORK}/out")
+  # A snapshot's name names its log: one given twice lost a log, one with '/' wrote it elsewhere.
+  file(WRITE "${WORK}/twice.yaml" "snapshots:\n"
+             "  - {name: a, file: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n"
+             "  - {name: a, file: b.bt, explored: 0.6, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
+  run("--index: .*twice.yaml:3: snapshot name 'a' is used twice" bench planning --index "${WORK}/twice.yaml"
+      --out "${WORK}/out")
+  file(WRITE "${WORK}/path.yaml" "snapshots:\n"
+             "  - {name: ../up, file: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
+  run("--index: .*path.yaml:2: snapshot name '../up' must be letters, digits" bench planning
+      --index "${WORK}/path.yaml" --out "${WORK}/out")
+  # A folder that cannot be written is refused before the first run (OMPL wrote its log elsewhere, and exit 0).
+  set(RUN_DIRECTORY "${WORK}")
+  run("cannot write into the output folder /proc/self" bench planning --snapshots cave30 --runs 1
+      --planners rrtstar --iterations 100 --goals 3 --quiet --no-database --out /proc/self)
+  file(GLOB stray "${WORK}/ompl_*.log")
+  if(stray)
+    message(FATAL_ERROR "a log was written elsewhere: ${stray}")
+  endif()
 else()
   message(FATAL_ERROR "unknown case '${CASE}'")
 endif()

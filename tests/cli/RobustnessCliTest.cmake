@@ -34,6 +34,45 @@ if(CASE STREQUAL "plan_nonfinite_start")
     run("--start: coordinates must be finite" plan --map "${MAP}" --start ${x} 17.5 1.5)
   endforeach()
   run("--start: coordinates must be finite" plan --map "${MAP}" --start 10.5 17.5 nan)
+elseif(CASE STREQUAL "output_failures")
+  # Standard output that cannot be written (a full disk): an error, not exit 0 with a cut file.
+  execute_process(COMMAND "${ERRT}" plan --map "${MAP}" --start ${START} --goals 5 --iterations 200 --json
+                  OUTPUT_FILE /dev/full ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT ${TIMEOUT})
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "^errt: error: cannot write to standard output")
+    message(FATAL_ERROR "plan --json > /dev/full: exit ${rc}, stderr: ${err}")
+  endif()
+  # An output folder that exists but cannot be written: refused before the mission, not after it.
+  run("cannot write into the output folder /proc/self" explore --world "${WORLD}" ${FAST} --out /proc/self)
+  # A rerun into a mission folder whose write fails leaves no summary.json (written last): no mix of two missions
+  # that looks complete.
+  run(ok explore --world "${WORLD}" ${FAST} --out "${WORK}/m")
+  file(CREATE_LINK /dev/full "${WORK}/m/plans.csv" SYMBOLIC)
+  run("error while writing .*plans.csv: No space left on device" explore --world "${WORLD}" ${FAST} --seed 2
+      --out "${WORK}/m")
+  if(EXISTS "${WORK}/m/summary.json")
+    message(FATAL_ERROR "a failed write left a summary.json")
+  endif()
+  # A folder that holds no mission keeps its pictures (an earlier mission's are removed).
+  file(MAKE_DIRECTORY "${WORK}/photos")
+  file(WRITE "${WORK}/photos/map.png" "mine")
+  run(ok explore --world "${WORLD}" ${FAST} --out "${WORK}/photos")
+  if(NOT EXISTS "${WORK}/photos/map.png")
+    message(FATAL_ERROR "explore removed a picture from a folder that held no mission")
+  endif()
+  file(WRITE "${WORK}/photos/map.png" "stale")
+  run(ok explore --world "${WORLD}" ${FAST} --out "${WORK}/photos")
+  if(EXISTS "${WORK}/photos/map.png")
+    message(FATAL_ERROR "an earlier mission's picture stayed next to the new results")
+  endif()
+  # An OctoMap file that cannot be written leaves an earlier one as it was.
+  run(ok world generate cave --seed 1 --out "${WORK}/w.bt")
+  file(SHA256 "${WORK}/w.bt" before)
+  file(MAKE_DIRECTORY "${WORK}/w.bt.partial")  # the partial file cannot be made
+  run("cannot write the OctoMap file '.*w.bt'" world generate cave --seed 2 --out "${WORK}/w.bt")
+  file(SHA256 "${WORK}/w.bt" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "a failed write changed the earlier OctoMap file")
+  endif()
 elseif(CASE STREQUAL "plan_bad_bounds")
   # Goals are sampled inside the bounds: bounds that are not a box are refused before anything is sampled.
   foreach(xmax nan inf -1 0)
