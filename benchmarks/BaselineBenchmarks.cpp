@@ -13,6 +13,7 @@
 #include <errt/map/PlanningMap.h>
 #include <errt/map/VoxelMotionValidator.h>
 #include <errt/planners/FrontierSelector.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/planners/NBVPlanner.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
@@ -108,10 +109,16 @@ namespace
     {
         const BaselineScene &s = scene();
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const errt::FrontierSelector selector(s.visibility);
         double tries = 0.0, reached = 0.0, length = 0.0, runs = 0.0;
+        std::uint64_t k = 0;
         for (auto _ : state)
         {
+            // Seeds 1-5 in turn: RRT*'s own choices and the space's samples, so the figures repeat run to run.
+            errt::FrontierSelector::Options options;
+            options.seed = 1 + k++ % 5;
+            errt::SeededRealVectorSampler::seedSpace(s.si->getStateSpace(),
+                                                     static_cast<std::uint_fast32_t>(options.seed));
+            const errt::FrontierSelector selector(s.visibility, options);
             const errt::FrontierSelector::Result r = selector.plan(s.si, s.start, s.goals);
             benchmark::DoNotOptimize(r.path.data());
             tries += static_cast<double>(r.tries);

@@ -243,6 +243,7 @@ namespace
 
             auto planner = std::make_shared<errt::ERRT>(si);
             planner->setExplorationParameters(parameters);
+            planner->setLocalSeed(static_cast<std::uint_fast32_t>(parameters.seed));
             planner->setCandidateEvaluator([](std::vector<errt::Candidate> &candidates) {
                 for (errt::Candidate &c : candidates)
                     if (c.reached && c.path)

@@ -70,6 +70,7 @@ errt_add_test(test_planners
   unit/planners/GenericPlannerTest.cpp
   unit/planners/MultiGoalPlannerTest.cpp
   unit/planners/ERRTParametersTest.cpp
+  unit/planners/SeededNearestNeighborsTest.cpp
 )
 errt_add_test(test_exploration_planner
   unit/planners/ExplorationPlannerTest.cpp

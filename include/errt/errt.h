@@ -41,6 +41,7 @@
 #include <errt/planners/FrontierSelector.h>
 #include <errt/planners/MultiGoalRegion.h>
 #include <errt/planners/NBVPlanner.h>
+#include <errt/planners/SeededNearestNeighborsGNAT.h>
 #include <errt/planners/SeededRRTstar.h>
 #include <errt/planners/SeededRealVectorSampler.h>
 #include <errt/planners/TrajectoryImprover.h>

@@ -2,6 +2,7 @@
 #include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ERRT.h>
 #include <errt/planners/MultiGoalRegion.h>
+#include <errt/planners/SeededNearestNeighborsGNAT.h>
 #include <errt/planners/TrajectoryImprover.h>
 
 #include "common/ParameterText.h"
@@ -412,12 +413,24 @@ void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
 {
     localSeed_ = seed;
     rng_.setLocalSeed(seed);
+    if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT<Motion *>>(nn_))
+        gnat->setSeed(SeededNearestNeighborsGNAT<Motion *>::seedFor(seed));
+}
+
+void errt::ERRT::setup()
+{
+    if (!nn_ && si_->getStateSpace()->isMetricSpace())
+        nn_ = std::make_shared<SeededNearestNeighborsGNAT<Motion *>>(
+            SeededNearestNeighborsGNAT<Motion *>::seedFor(localSeed_));
+    og::RRTstar::setup();
 }
 
 void errt::ERRT::clear()
 {
     og::RRTstar::clear();
     rng_.setLocalSeed(localSeed_);
+    if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT<Motion *>>(nn_))
+        gnat->setSeed(SeededNearestNeighborsGNAT<Motion *>::seedFor(localSeed_));
     // A cleared planner starts the goal bias at the region's first goal again, so a re-solve with the same seeds
     // replays the same tree.
     if (pdef_)

@@ -99,10 +99,17 @@ namespace errt
         ~ERRT() override;
 
         /**
-         * @brief Seed the planner's own random choices (goal bias) with @p seed instead of a seed drawn from OMPL's
-         * process-wide sequence; give the space a seeded state sampler too for a fully reproducible tree.
+         * @brief Seed the planner's own random choices (goal bias, and the pivots of its nearest-neighbour structure,
+         * SeededNearestNeighborsGNAT) with @p seed instead of seeds drawn from OMPL's process-wide sequence; give
+         * the space a seeded state sampler too for a fully reproducible tree.
          */
         void setLocalSeed(std::uint_fast32_t seed);
+
+        /**
+         * @brief RRT*'s setup, with a SeededNearestNeighborsGNAT (seeded from the planner's seed) on a metric space
+         * unless a structure was set with setNearestNeighbors() before.
+         */
+        void setup() override;
 
         using ompl::base::Planner::solve;
 

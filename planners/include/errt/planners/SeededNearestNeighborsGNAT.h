@@ -1,0 +1,48 @@
+#pragma once
+
+#include <ompl/datastructures/GreedyKCenters.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <cstdint>
+
+namespace errt
+{
+    /**
+     * @brief OMPL's GNAT, the nearest-neighbour structure RRT* picks for a metric space, with its pivot choices drawn
+     * from a seed instead of OMPL's process-wide sequence.
+     *
+     * GNAT's queries are exact, so the pivots change only the structure's shape, and with it which of several points
+     * at exactly the same distance a k-nearest query keeps (e.g. duplicate vertices at a goal centre). With the
+     * seed, that too follows from the planner's seed. ERRT and SeededRRTstar use it unless a structure was set with
+     * setNearestNeighbors() before setup().
+     */
+    template <typename T>
+    class SeededNearestNeighborsGNAT : public ompl::NearestNeighborsGNATNoThreadSafety<T>
+    {
+    public:
+        /** @brief An empty structure whose pivots come from @p seed. */
+        explicit SeededNearestNeighborsGNAT(std::uint_fast32_t seed) { setSeed(seed); }
+
+        /** @brief Draw the next pivots from @p seed's stream (after clear(), the same shape for the same points). */
+        void setSeed(std::uint_fast32_t seed)
+        {
+            SeededCenters centers(seed);
+            centers.setDistanceFunction(this->pivotSelector_.getDistanceFunction());
+            this->pivotSelector_ = centers;  // the base part: GNAT holds a GreedyKCenters by value
+        }
+
+        /** @brief The seed of a planner's structure from the planner's own seed (a stream apart from the planner's). */
+        static std::uint_fast32_t seedFor(std::uint_fast32_t plannerSeed)
+        {
+            return static_cast<std::uint_fast32_t>((plannerSeed + 0x9E3779B9u) & 0xFFFFFFFFu);
+        }
+
+    private:
+        /** GreedyKCenters with a seeded generator (its generator is protected). */
+        class SeededCenters : public ompl::GreedyKCenters<T>
+        {
+        public:
+            explicit SeededCenters(std::uint_fast32_t seed) { this->rng_.setLocalSeed(seed); }
+        };
+    };
+}  // namespace errt
