@@ -310,7 +310,8 @@ public:
             validate(*paths[i], x0, nullptr);
         }
         std::vector<NmpcSummary> results(paths.size());
-        const unsigned int threads = parallelism();
+        // The machine's threads, at most: on one core the solves of a round run one after the other.
+        const unsigned int threads = std::min(parallelism(), std::max(1u, std::thread::hardware_concurrency()));
         if (threads <= 1 || paths.size() <= 1)
         {
             for (std::size_t i = 0; i < paths.size(); ++i)
@@ -351,10 +352,10 @@ public:
 
     unsigned int parallelism() const
     {
+        // Not the machine's threads: the evaluator's rounds (and so which candidates it solves) follow the options.
         if (options_.linearSolver != NmpcOptions::LinearSolver::Frontal)
             return 1;
-        const unsigned int hardware = std::max(1u, std::thread::hardware_concurrency());
-        return std::max(1u, std::min(options_.threads, hardware));
+        return std::max(1u, options_.threads);
     }
 
     const std::shared_ptr<const DynamicsModel> &model() const { return model_; }

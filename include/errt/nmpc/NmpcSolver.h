@@ -92,8 +92,9 @@ namespace errt
                                           const Eigen::VectorXd &x0);
 
         /**
-         * @brief Solves solveAll() runs at once: NmpcOptions::threads, at most the hardware's threads, and 1 with
-         *        MUMPS.
+         * @brief Solves solveAll() runs at once: NmpcOptions::threads (1 with MUMPS). It runs them on at most the
+         *        hardware's threads, but this figure does not depend on the machine, so the evaluator's rounds (and
+         *        the candidates it solves) are the same on any machine.
          */
         unsigned int getParallelism() const;
 

@@ -522,6 +522,30 @@ TEST(NmpcSolver, SolveAllEqualsSolvingOneByOne)
     EXPECT_TRUE(parallel.solveAll({}, x0).empty());
 }
 
+TEST(NmpcSolver, TheParallelismFollowsTheOptionsNotTheMachine)
+{
+    // The evaluator's rounds are getParallelism() candidates wide: clamped to the hardware's threads, a one-core
+    // machine solved other candidates than this one. More threads than cores still give the one-by-one answers.
+    errt::NmpcOptions options;
+    options.threads = 2 * std::max(1u, std::thread::hardware_concurrency()) + 1;
+    errt::NmpcSolver wide(uav(), options);
+    EXPECT_EQ(wide.getParallelism(), options.threads);
+    options.linearSolver = errt::NmpcOptions::LinearSolver::Mumps;
+    EXPECT_EQ(errt::NmpcSolver(uav(), options).getParallelism(), 1u);
+    const auto paths = branchingPaths();
+    std::vector<const std::vector<Eigen::Vector3d> *> pointers;
+    for (const auto &p : paths)
+        pointers.push_back(&p);
+    const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
+    const std::vector<errt::NmpcSummary> all = wide.solveAll(pointers, x0);
+    errt::NmpcSolver one(uav(), errt::NmpcOptions());
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+        one.clearWarmStart();
+        EXPECT_EQ(all[i].actuationCost, one.solve(paths[i], x0).actuationCost) << "path " << i;
+    }
+}
+
 TEST(NmpcSolver, FrontalAndMumpsAgreeOnTheActuationCost)
 {
     // Two exact linear solvers behind the same Ipopt iterations: J_a agrees within the stated tolerance
