@@ -650,15 +650,16 @@ namespace
         return written;
     }
 
-    /** bench.json of a `bench exploration` folder: the sweep, the shard and the runs it holds (@p stoppedBy: the
-     *  signal that cut the sweep short, or empty). */
-    void writeBenchJson(const fs::path &path, const Sweep &sweep, const std::string &shard, std::size_t runsHere,
-                        const std::string &stoppedBy)
+    /** bench.json of a `bench exploration` folder: the sweep, the shard, the runs planned for it and the runs it
+     *  holds (@p stoppedBy: the signal that cut the sweep short, or empty). */
+    void writeBenchJson(const fs::path &path, const Sweep &sweep, const std::string &shard, std::size_t runsPlanned,
+                        std::size_t runsHere, const std::string &stoppedBy)
     {
         nlohmann::json bench;
         bench["sweep"] = sweep.toJson();
         bench["shard"] = shard;
         bench["runs_total"] = sweep.size();
+        bench["runs_planned"] = runsPlanned;
         bench["runs_here"] = runsHere;
         if (!stoppedBy.empty())
             bench["stopped_by"] = stoppedBy;
@@ -809,7 +810,8 @@ namespace
         errt::cli::createOutputFolder(args.out);
         removeEarlierReport(args.out, true);
         const fs::path root(args.out);
-        writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), "");
+        // Rewritten after every run: runs_here is what runs.csv holds, also when the sweep ends early.
+        writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), 0, "");
         std::ofstream runsOut = errt::cli::openOutputFile(root / "runs.csv");
         std::ofstream coverageOut = errt::cli::openOutputFile(root / "coverage.csv");
         runsOut << csvLine(runsHeader()) << '\n' << std::flush;
@@ -866,6 +868,7 @@ namespace
             if (!runsOut || !coverageOut)
                 throw CliError("error while writing runs.csv or coverage.csv in " + args.out);
             table.rows.push_back(std::move(row));
+            writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(), "");
 
             if (args.keepRuns)
             {
@@ -915,7 +918,7 @@ namespace
             if (tty && !args.quiet)
                 std::cerr << std::endl;
             // The folder holds the finished runs only; `bench merge` names the missing ones.
-            writeBenchJson(root / "bench.json", sweep, args.shard, table.rows.size(), stop.name());
+            writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(), stop.name());
         }
         const std::string written = writeReport(args.out, sweep, table, !args.noPlots);
         std::cout << "errt bench exploration: " << table.rows.size() << " runs; " << written << " in " << args.out
@@ -1029,6 +1032,10 @@ namespace
             for (const auto &sample : coverage[index])
                 coverageText << csvLine(sample) << '\n';
         }
+        // An earlier bench.json goes first and the new one comes after the rows: a write that fails midway leaves a
+        // folder that `bench merge` refuses, not one that looks merged.
+        std::error_code ignored;
+        fs::remove(root / "bench.json", ignored);
         errt::cli::writeTextFile(root / "runs.csv", runsText.str());
         errt::cli::writeTextFile(root / "coverage.csv", coverageText.str());
         {
@@ -1036,6 +1043,7 @@ namespace
             bench["sweep"] = sweepJson;
             bench["merged_from"] = args.inputs;
             bench["runs_total"] = sweep->size();
+            bench["runs_planned"] = sweep->size();
             bench["runs_here"] = runs.size();
             errt::cli::writeTextFile(root / "bench.json", bench.dump(2) + "\n");
         }
