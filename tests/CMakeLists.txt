@@ -53,16 +53,14 @@ errt_add_test(test_nmpc
 )
 # The derivative tests reach the solver-independent NLP classes in src/nmpc.
 target_include_directories(test_nmpc PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# `errt nmpc` on a small path: JSON on success, one error line naming the line on bad input.
-add_test(NAME cli_nmpc_json COMMAND errt_cli nmpc --path ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_line.csv
-  --config ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_config.yaml --json)
-# (A pass regular expression makes ctest ignore the exit code: the fail expression catches sanitizer reports.)
-set_tests_properties(cli_nmpc_json PROPERTIES LABELS cli TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "\"status\": \"success\"" FAIL_REGULAR_EXPRESSION "Sanitizer|runtime error")
-add_test(NAME cli_nmpc_bad_csv COMMAND errt_cli nmpc --path ${CMAKE_CURRENT_SOURCE_DIR}/data/nmpc_config.yaml)
-set_tests_properties(cli_nmpc_bad_csv PROPERTIES LABELS cli TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "errt: error: .*nmpc_config.yaml:2: expected the header 'x,y,z'"
-  FAIL_REGULAR_EXPRESSION "Sanitizer|runtime error")
+# `errt nmpc` on a small path: JSON on success, one error line naming the line on bad input (tests/cli/NmpcCliTest.cmake).
+foreach(case json bad_csv)
+  add_test(NAME cli_nmpc_${case}
+    COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_nmpc_${case} -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/NmpcCliTest.cmake)
+  set_tests_properties(cli_nmpc_${case} PROPERTIES TIMEOUT 120 LABELS cli)
+endforeach()
 # planners
 errt_add_test(test_planners
   unit/planners/MultiGoalRegionTest.cpp

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -146,7 +147,16 @@ TEST(ExplorationMission, TheClockStopsAtTheTimeLimitAndTheLastSampleIsNotRepeate
     EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::TimeLimit);
     EXPECT_LE(s.missionTime, o.timeLimit + o.controlPeriod + 1e-9);
     EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
-    EXPECT_LT(s.chargedPlanningTime, 1.5 * static_cast<double>(s.planningCalls) + 1e-9);
+    // Each call is charged 1.5 s, or what was left of the time limit when it was made (its record's time is the
+    // mission time before its charge); the last one here was made less than 1.5 s before the limit.
+    const auto &plans = mission.log().plans;
+    ASSERT_FALSE(plans.empty());
+    ASSERT_LT(o.timeLimit - plans.back().time, 1.5) << "no call was capped: the check below would not see the cap";
+    double expected = 0.0;
+    for (const auto &p : plans)
+        expected += std::min(1.5, std::max(0.0, o.timeLimit - p.time));
+    EXPECT_NEAR(s.chargedPlanningTime, expected, 1e-9);
+    EXPECT_LT(s.chargedPlanningTime, 1.5 * static_cast<double>(s.planningCalls) - 1e-6);
     // And on a complete mission: no two coverage samples alike at the end.
     errt::ExplorationMission complete(twoRooms(), fastOptions());
     ASSERT_EQ(complete.run().outcome, errt::MissionSummary::Outcome::Complete);

@@ -30,10 +30,15 @@ TEST(ExplorationEvaluator, StopsSolvingOnceTheTerminationConditionFires)
     ASSERT_TRUE(setup.ready) << setup.message;
     errt::ExplorationEvaluator &evaluator = *setup.evaluator;
 
-    // Never firing: the same as evaluate() without a condition.
+    // Asked, never firing: the same as evaluate() without a condition (which runs with one that never fires).
     std::vector<errt::Candidate> full = planned.candidates;
-    evaluator.evaluate(full, ob::plannerNonTerminatingCondition());
+    std::size_t asked = 0;
+    evaluator.evaluate(full, ob::PlannerTerminationCondition([&asked] {
+                           ++asked;
+                           return false;
+                       }));
     EXPECT_FALSE(evaluator.wasInterrupted());
+    EXPECT_GT(asked, 0u) << "the condition was never consulted";
     const std::size_t allSolves = evaluator.getSolveCount();
     const int fullSelected = evaluator.getSelected();
     ASSERT_GT(allSolves, 2u);
@@ -41,6 +46,9 @@ TEST(ExplorationEvaluator, StopsSolvingOnceTheTerminationConditionFires)
     evaluator.evaluate(plain);
     EXPECT_EQ(evaluator.getSelected(), fullSelected);
     EXPECT_EQ(evaluator.getSolveCount(), allSolves);
+    for (std::size_t i = 0; i < full.size(); ++i)  // NaN: not reached (no gain, no solve)
+        EXPECT_TRUE(plain[i].cost == full[i].cost || (std::isnan(plain[i].cost) && std::isnan(full[i].cost)))
+            << "candidate " << i << ": " << plain[i].cost << " vs " << full[i].cost;
 
     // Already fired: one round of solves, the rest interrupted, the choice among those solved.
     std::vector<errt::Candidate> cut = planned.candidates;

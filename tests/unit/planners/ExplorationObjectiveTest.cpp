@@ -277,6 +277,8 @@ TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidate
               })),
               ob::PlannerStatus::EXACT_SOLUTION);
     const std::vector<errt::Candidate> full = planner->getCandidates();
+    const int prunedSelected = planner->getSelected();
+    ASSERT_GE(prunedSelected, 0);
     std::size_t withGain = 0, pruned = 0, solvedFull = 0;
     for (const auto &c : full)
     {
@@ -295,6 +297,11 @@ TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidate
         solved += std::isfinite(c.cost) ? 1 : 0;
     EXPECT_EQ(solved, withGain);
     const int fullSelected = planner->getSelected();
+    // Pruning changes how many candidates are solved, never which one wins, nor its total.
+    EXPECT_EQ(fullSelected, prunedSelected);
+    ASSERT_GE(fullSelected, 0);
+    EXPECT_EQ(planner->getCandidates()[static_cast<std::size_t>(fullSelected)].cost,
+              full[static_cast<std::size_t>(prunedSelected)].cost);
     ASSERT_TRUE(planner->params().setParam("pruning", "1"));
 
     // Fired in the NMPC stage, after two solves (the condition is asked before each solve after the first one, so
@@ -329,7 +336,6 @@ TEST(ExplorationObjective, ERRTHonoursItsPruningParameterAndKeepsPrunedCandidate
     EXPECT_GE(interrupted, 1u);
     EXPECT_GE(stillPruned, 1u);
     EXPECT_TRUE(planner->wasInterrupted());
-    EXPECT_GE(fullSelected, 0);
 }
 
 TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)
@@ -358,8 +364,14 @@ TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)
     p.minGoalDistance = 8.0;
     r = problem.solve(cave.known, cave.world->bounds(), x0, p);
     EXPECT_TRUE(r.goalFallback);
+    ASSERT_FALSE(r.goals.empty()) << r.message;
+    bool outsideTheBox = false;
     for (const Eigen::Vector3d &g : r.goals)
+    {
         EXPECT_GE((g - cave.start).norm(), 8.0);
+        outsideTheBox = outsideTheBox || ((g - cave.start).cwiseAbs() - p.localBoxHalfExtent).maxCoeff() > 1e-9;
+    }
+    EXPECT_TRUE(outsideTheBox) << "the goals of the whole map lie outside the local box";
 
     p.minGoalDistance = -1.0;
     try

@@ -172,6 +172,7 @@ TEST_P(GenericPlanner, CostNeverRisesAcrossRepeatedSolves)
 {
     auto planner = makePlanner(0.2, 0.0);
     double previous = kInf;
+    int compared = 0;
     for (int k = 0; k < 5; ++k)
     {
         planner->ob::Planner::solve(0.05);
@@ -179,10 +180,13 @@ TEST_P(GenericPlanner, CostNeverRisesAcrossRepeatedSolves)
         if (std::isfinite(previous))
         {
             EXPECT_LE(cost, previous) << "round " << k;
+            ++compared;
         }
         previous = cost;
     }
     EXPECT_TRUE(std::isfinite(previous));
+    // The first solution comes in the first rounds: at least two later rounds are compared with an earlier one.
+    EXPECT_GE(compared, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, GenericPlanner,

@@ -359,7 +359,10 @@ TEST(ERRTMultiGoal, RepeatedSolveAndClear)
     auto planner = makePlanner(map, 300);
     for (int k = 0; k < 3; ++k)
     {
-        planner->ob::Planner::solve(10.0);
+        // Every round plans again (this space's sampler is not seeded, so the trees differ: see
+        // ClearReplaysTheTreeWithASeededSampler for the replay).
+        ASSERT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "round " << k;
+        EXPECT_GT(planner->getGoalsReached(), 0u) << "round " << k;
         EXPECT_EQ(planner->getCandidates().size(), 7u);
         planner->clear();
         EXPECT_TRUE(planner->getCandidates().empty());
