@@ -14,6 +14,7 @@ target_sources(errt PRIVATE
   world/CaveOptions.cpp
   world/MeshImporter.cpp
   world/OcTreeFile.cpp
+  common/FileReplacement.cpp
   world/VoxelCounts.cpp
   world/VoxelGrid.cpp
   world/World.cpp

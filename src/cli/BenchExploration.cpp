@@ -822,8 +822,11 @@ namespace
         CsvTable table;
         table.header = runsHeader();
         const bool tty = isatty(fileno(stderr)) != 0;
-        // Ctrl-C (or SIGTERM) stops the mission under way; the runs finished before it are kept and reported.
-        const errt::cli::StopSignal stop;
+        // Ctrl-C (or SIGTERM) stops the mission under way; the runs finished before it are kept and reported. During
+        // the report (after the runs) it ends the process as usual.
+        std::optional<errt::cli::StopSignal> stop;
+        stop.emplace();
+        int stoppedBy = 0;
         if (!args.quiet)
             std::cerr << "errt bench exploration: " << selected.size() << " of " << sweep.size() << " runs (shard "
                       << args.shard << ") into " << args.out << std::endl;
@@ -848,14 +851,17 @@ namespace
                               << s.missionTime << " s  coverage " << std::setw(5) << 100.0 * s.coverageFinal << " %   "
                               << std::flush;
                 };
-                summary = mission->run(progress, [&stop] { return stop.received(); });
+                summary = mission->run(progress, [&stop] { return stop->received(); });
             }
             catch (const errt::Exception &e)
             {
                 throw CliError(head.str() + ": " + e.what());
             }
             if (summary.outcome == errt::MissionSummary::Outcome::Stopped)
+            {
+                stoppedBy = stop->signal();
                 break;  // a mission cut short is not a run of the sweep: not in runs.csv
+            }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
             auto row = runRow(sweep, r, summary, wall);
@@ -913,20 +919,23 @@ namespace
         }
         errt::cli::closeOutputFile(runsOut, root / "runs.csv");
         errt::cli::closeOutputFile(coverageOut, root / "coverage.csv");
-        if (stop.received())
+        if (stoppedBy != 0)
         {
             if (tty && !args.quiet)
                 std::cerr << std::endl;
             // The folder holds the finished runs only; `bench merge` names the missing ones.
-            writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(), stop.name());
+            writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(),
+                           errt::cli::StopSignal::signalName(stoppedBy));
         }
+        stop.reset();
         const std::string written = writeReport(args.out, sweep, table, !args.noPlots);
         std::cout << "errt bench exploration: " << table.rows.size() << " runs; " << written << " in " << args.out
                   << "/" << std::endl;
-        if (stop.received())
-            throw CliError(std::string("stopped by ") + stop.name() + " after " + std::to_string(table.rows.size()) +
-                               " of " + std::to_string(selected.size()) + " runs; they are in " + args.out + "/",
-                           stop.exitStatus());
+        if (stoppedBy != 0)
+            throw CliError::stoppedBy(
+                stoppedBy, std::string("stopped by ") + errt::cli::StopSignal::signalName(stoppedBy) + " after " +
+                               std::to_string(table.rows.size()) + " of " + std::to_string(selected.size()) +
+                               " runs; they are in " + args.out + "/");
     }
 
     // ---------------------------------------------------------------------------------------------------------

@@ -70,6 +70,26 @@ namespace
         return option != nullptr && option->count() > 0;
     }
 
+    /** The mission's files in @p out (summary.json with what the mission ran with). */
+    void writeOutputs(const ExploreArgs &args, const errt::World &world, const errt::MissionOptions &options,
+                      const errt::ExplorationMission &mission, const errt::MissionSummary &summary,
+                      const std::string &out)
+    {
+        nlohmann::json extra;
+        extra["world"] = args.world;
+        extra["world_description"] = world.description();
+        extra["resolution_m"] = world.resolution();
+        extra["start"] = {mission.start().x(), mission.start().y(), mission.start().z()};
+        extra["planner"] = errt::toString(options.planner.planner);
+        extra["tuning"] = args.tuning;
+        extra["seed"] = options.seed;
+        extra["time_limit_s"] = options.timeLimit;
+        // null: each call's measured planning time is charged.
+        extra["planning_charge_s"] =
+            options.planningCharge >= 0.0 ? nlohmann::json(options.planningCharge) : nlohmann::json(nullptr);
+        errt::cli::writeMissionOutputs(out, mission, summary, extra);
+    }
+
     void explore(const ExploreArgs &args)
     {
         // NaN passes CLI::NonNegativeNumber, and its message prints DBL_MAX in full: checked here instead.
@@ -142,25 +162,19 @@ namespace
                  << log.plans.back().times.total << " s (" << errt::toString(log.plans.back().outcome) << ")";
             std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
         };
-        // From here on, Ctrl-C (or SIGTERM) stops the mission at its next step, and what it has is written.
-        const errt::cli::StopSignal stop;
-        const errt::MissionSummary summary = mission->run(progress, [&stop] { return stop.received(); });
-        if (tty && !args.quiet)
-            std::cerr << std::endl;
-
-        nlohmann::json extra;
-        extra["world"] = args.world;
-        extra["world_description"] = world.description();
-        extra["resolution_m"] = world.resolution();
-        extra["start"] = {mission->start().x(), mission->start().y(), mission->start().z()};
-        extra["planner"] = errt::toString(options.planner.planner);
-        extra["tuning"] = args.tuning;
-        extra["seed"] = options.seed;
-        extra["time_limit_s"] = options.timeLimit;
-        // null: each call's measured planning time is charged.
-        extra["planning_charge_s"] =
-            options.planningCharge >= 0.0 ? nlohmann::json(options.planningCharge) : nlohmann::json(nullptr);
-        errt::cli::writeMissionOutputs(out, *mission, summary, extra);
+        // Ctrl-C (or SIGTERM) during the mission stops it at its next step, and what it has is written; during the
+        // writing it waits for the files; during the pictures it ends the process as usual (the files are there).
+        errt::MissionSummary summary;
+        int stoppedBy = 0;
+        {
+            const errt::cli::StopSignal stop;
+            summary = mission->run(progress, [&stop] { return stop.received(); });
+            if (summary.outcome == errt::MissionSummary::Outcome::Stopped)
+                stoppedBy = stop.signal();
+            if (tty && !args.quiet)
+                std::cerr << std::endl;
+            writeOutputs(args, world, options, *mission, summary, out);
+        }
         std::string plotError;
         if (!args.noPlots)
             plotError = errt::cli::plotMission(out);
@@ -192,10 +206,10 @@ namespace
                   << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
         if (!plotError.empty())
             std::cerr << "errt explore: warning: no pictures: " << plotError << std::endl;
-        if (stop.received())
-            throw errt::cli::CliError(
-                std::string("stopped by ") + stop.name() + "; the results so far are in " + out + "/",
-                stop.exitStatus());
+        if (stoppedBy != 0)
+            throw errt::cli::CliError::stoppedBy(stoppedBy, std::string("stopped by ") +
+                                                                errt::cli::StopSignal::signalName(stoppedBy) +
+                                                                "; the results so far are in " + out + "/");
     }
 }  // namespace
 

@@ -116,8 +116,12 @@ void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMis
     std::error_code ignored;
     if (fs::exists(root / "summary.json", ignored))
         for (const char *earlier : {"summary.json", "coverage.png", "map.png"})
-            if (!fs::remove(root / earlier, ignored) && fs::exists(root / earlier, ignored))
-                throw CliError("cannot remove the earlier " + (root / earlier).string() + ": " + ignored.message());
+        {
+            std::error_code ec;
+            fs::remove(root / earlier, ec);
+            if (ec)
+                throw CliError("cannot remove the earlier " + (root / earlier).string() + ": " + ec.message());
+        }
 
     {
         // The tuning the mission ran with, flags and seed included: `--tuning DIR/tuning.yaml` on the same world

@@ -1,11 +1,17 @@
 #include "OutputFiles.h"
 
 #include "CliError.h"
+#include "common/FileReplacement.h"
+
+#include <errt/Exception.h>
 
 #include <cerrno>
 #include <cstring>
 #include <iomanip>
 #include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace
 {
@@ -26,14 +32,24 @@ void errt::cli::createOutputFolder(const std::string &dir)
         throw CliError("cannot create the output folder " + dir + ": " + ec.message());
     if (!fs::is_directory(dir, ec))
         throw CliError("the output folder " + dir + " is not a folder");
-    const fs::path probe = fs::path(dir) / ".errt-write-test";
-    errno = 0;
-    std::ofstream out(probe);
-    out << "errt\n";
-    out.close();
-    const std::string why = out ? std::string() : reason();
-    fs::remove(probe, ec);
-    if (!why.empty() || !out)
+    // A probe file of our own (created exclusively: no other file is written or removed), removed at once.
+    int fd = -1;
+    std::string probe;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
+    {
+        probe = (fs::path(dir) / (".errt-write-test-" + std::to_string(::getpid()) + "-" + std::to_string(attempt)))
+                    .string();
+        fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST)
+            break;
+    }
+    if (fd < 0)
+        throw CliError("cannot write into the output folder " + dir + reason());
+    const bool written = ::write(fd, "errt\n", 5) == 5;
+    const std::string why = written ? std::string() : reason();
+    ::close(fd);
+    ::unlink(probe.c_str());
+    if (!written)
         throw CliError("cannot write into the output folder " + dir + why);
 }
 
@@ -57,7 +73,12 @@ void errt::cli::closeOutputFile(std::ofstream &out, const std::filesystem::path 
 
 void errt::cli::writeTextFile(const std::filesystem::path &path, const std::string &text)
 {
-    std::ofstream out = openOutputFile(path);
-    out << text;
-    closeOutputFile(out, path);
+    try
+    {
+        errt::detail::replaceFile(path.string(), text, "the file");
+    }
+    catch (const errt::Exception &e)
+    {
+        throw CliError(e.what());
+    }
 }

@@ -19,6 +19,9 @@ namespace errt::cli
     /** @brief Close @p out, written to @p path. @throws CliError (with the system's reason) when a write failed. */
     void closeOutputFile(std::ofstream &out, const std::filesystem::path &path);
 
-    /** @brief Write @p text to @p path. @throws CliError when it cannot be written. */
+    /**
+     * @brief Write @p text to @p path; a failed write leaves an earlier file as it was (detail::replaceFile).
+     * @throws CliError when it cannot be written.
+     */
     void writeTextFile(const std::filesystem::path &path, const std::string &text);
 }  // namespace errt::cli

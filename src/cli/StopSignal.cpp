@@ -1,18 +1,25 @@
 #include "StopSignal.h"
 
+#include <atomic>
 #include <stdexcept>
 #include <utility>
 
 namespace
 {
-    // The one place a handler can write to (see StopSignal): 0, or the signal that arrived.
-    volatile std::sig_atomic_t receivedSignal = 0;
-    // A StopSignal lives (handlers installed); only touched by the main thread.
+    // The one place a handler can write to (see StopSignal): 0, or the first signal that arrived. Lock-free, so
+    // the handler may touch it on any thread (the NMPC's helper threads receive signals too).
+    std::atomic<int> receivedSignal{0};
+    static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+    // A StopSignal lives (handlers installed); only touched by the thread that makes and destroys it.
     bool installed = false;
 
     extern "C" void recordSignal(int signal)
     {
-        receivedSignal = signal;
+        int none = 0;
+        receivedSignal.compare_exchange_strong(none, signal);  // the first one is kept
+        // The next SIGINT or SIGTERM, of either kind, ends the process (signal() is async-signal-safe).
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
     }
 }  // namespace
 
@@ -26,7 +33,9 @@ errt::cli::StopSignal::StopSignal()
     };
     action.sa_handler = recordSignal;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND | SA_RESTART;  // a second signal takes the default action: the process ends
+    sigaddset(&action.sa_mask, SIGINT);  // neither interrupts the handler of the other
+    sigaddset(&action.sa_mask, SIGTERM);
+    action.sa_flags = SA_RESTART;
     for (const auto &[number, previous] :
          {std::make_pair(SIGINT, &previousInt_), std::make_pair(SIGTERM, &previousTerm_)})
     {
@@ -57,7 +66,12 @@ int errt::cli::StopSignal::signal() const
 
 const char *errt::cli::StopSignal::name() const
 {
-    switch (receivedSignal)
+    return signalName(receivedSignal);
+}
+
+const char *errt::cli::StopSignal::signalName(int signal)
+{
+    switch (signal)
     {
         case SIGINT:
             return "SIGINT";
@@ -66,9 +80,4 @@ const char *errt::cli::StopSignal::name() const
         default:
             return "";
     }
-}
-
-int errt::cli::StopSignal::exitStatus() const
-{
-    return 128 + receivedSignal;
 }

@@ -5,10 +5,10 @@
 namespace errt::cli
 {
     /**
-     * @brief While it lives, SIGINT (Ctrl-C) and SIGTERM do not end the process: they are recorded, so that a
-     * long command can stop at its next check and write what it has. A second signal ends the process as usual
-     * (the handler is reset when it runs). A signal that was ignored before (as SIGINT is for a script's background
-     * job) stays ignored. The destructor restores the previous handlers.
+     * @brief While it lives, SIGINT (Ctrl-C) and SIGTERM do not end the process: the first one is recorded, so that
+     * a long command can stop at its next check and write what it has. The next SIGINT or SIGTERM, of either kind,
+     * ends the process as usual (the handler sets both back to their default). A signal that was ignored before
+     * (as SIGINT is for a script's background job) stays ignored. The destructor restores the previous handlers.
      *
      * A signal handler has no context to write to: the record is one process-wide flag, so at most one StopSignal
      * may live at a time (a second one throws std::logic_error).
@@ -23,12 +23,12 @@ namespace errt::cli
 
         /** @brief True once SIGINT or SIGTERM arrived. */
         bool received() const;
-        /** @brief The signal that arrived (SIGINT or SIGTERM), 0 before. */
+        /** @brief The first signal that arrived (SIGINT or SIGTERM), 0 before. */
         int signal() const;
         /** @brief "SIGINT", "SIGTERM", or "" before a signal arrived. */
         const char *name() const;
-        /** @brief The shell's exit status of a process ended by that signal: 128 + signal() (130 for SIGINT). */
-        int exitStatus() const;
+        /** @brief "SIGINT" or "SIGTERM" for those signals, "" for any other. */
+        static const char *signalName(int signal);
 
     private:
         struct sigaction previousInt_

@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -89,6 +90,13 @@ int main(int argc, char **argv)
     catch (const errt::cli::CliError &e)
     {
         std::cerr << "errt: error: " << e.what() << std::endl;
+        if (e.signal() != 0)
+        {
+            // Stopped by a signal: end by it (the shell sees an interrupted command, not an exit status).
+            std::cout.flush();
+            std::signal(e.signal(), SIG_DFL);
+            std::raise(e.signal());
+        }
         return e.exitStatus();
     }
     catch (const std::exception &e)

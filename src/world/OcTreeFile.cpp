@@ -1,6 +1,7 @@
 #include "OcTreeFile.h"
 
 #include "OcTreeKeys.h"
+#include "common/FileReplacement.h"
 
 #include <errt/Exception.h>
 
@@ -356,33 +357,6 @@ namespace errt::detail
             tree.writeBinaryData(os);
         else
             tree.writeData(os);
-        const std::string bytes = os.str();
-
-        // Into a file next to it, renamed over it once complete: a failed write leaves an earlier file as it was.
-        const std::string partial = path + ".partial";
-        const auto fail = [&](const std::string &what) {
-            const std::string why = std::strerror(errno);
-            std::error_code ignored;
-            std::filesystem::remove(partial, ignored);
-            throw Exception("cannot write the OctoMap file '" + path + "': " + what + ": " + why);
-        };
-        errno = 0;
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        if (!out)
-            fail("cannot open '" + partial + "'");
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        out.flush();
-        if (!out)
-            fail("error while writing");
-        out.close();
-        if (out.fail())
-            fail("error while closing");
-        std::error_code ec;
-        std::filesystem::rename(partial, path, ec);
-        if (ec)
-        {
-            std::filesystem::remove(partial, ec);
-            throw Exception("cannot write the OctoMap file '" + path + "': cannot rename '" + partial + "' to it");
-        }
+        replaceFile(path, os.str(), "the OctoMap file");
     }
 }  // namespace errt::detail

@@ -125,7 +125,7 @@ elseif(CASE STREQUAL "stopped_by_signal")
                           --no-plots --out "${WORK}/b"
                   OUTPUT_VARIABLE status TIMEOUT ${TIMEOUT})
   file(READ "${WORK}/stderr.txt" err)
-  expect_match("${status}" "^exit 143\n$")
+  expect_match("${status}" "^sent TERM\nexit 143\n$")
   expect_match("${err}" "errt: error: stopped by SIGTERM after 1 of 2 runs; they are in ${WORK}/b/\n$")
   file(STRINGS "${WORK}/b/runs.csv" rows)
   list(LENGTH rows lines)

@@ -239,6 +239,11 @@ elseif(CASE STREQUAL "bad_input")
   set(RUN_DIRECTORY "${WORK}")
   run("cannot write into the output folder /proc/self" bench planning --snapshots cave30 --runs 1
       --planners rrtstar --iterations 100 --goals 3 --quiet --no-database --out /proc/self)
+  # A log that cannot be written (a full disk) is an error, not "log ..." and exit 0 with a log elsewhere.
+  file(MAKE_DIRECTORY "${WORK}/full")
+  file(CREATE_LINK /dev/full "${WORK}/full/planning_cave30.log" SYMBOLIC)
+  run("error while writing .*planning_cave30.log: No space left on device" bench planning --snapshots cave30
+      --runs 1 --planners rrtstar --iterations 100 --goals 3 --quiet --no-database --out "${WORK}/full")
   file(GLOB stray "${WORK}/ompl_*.log")
   if(stray)
     message(FATAL_ERROR "a log was written elsewhere: ${stray}")

@@ -64,14 +64,20 @@ elseif(CASE STREQUAL "output_failures")
   if(EXISTS "${WORK}/photos/map.png")
     message(FATAL_ERROR "an earlier mission's picture stayed next to the new results")
   endif()
-  # An OctoMap file that cannot be written leaves an earlier one as it was.
+  # An OctoMap file whose write fails midway (here: a 1 KiB file size limit, as a full disk would) leaves an
+  # earlier one as it was, and no partial file.
   run(ok world generate cave --seed 1 --out "${WORK}/w.bt")
   file(SHA256 "${WORK}/w.bt" before)
-  file(MAKE_DIRECTORY "${WORK}/w.bt.partial")  # the partial file cannot be made
-  run("cannot write the OctoMap file '.*w.bt'" world generate cave --seed 2 --out "${WORK}/w.bt")
+  execute_process(COMMAND bash -c "ulimit -f 1; trap '' XFSZ; exec \"$0\" world generate cave --preset large --seed 2 --out \"$1\""
+                          "${ERRT}" "${WORK}/w.bt"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "^errt: error: cannot write the OctoMap file '.*w.bt': File too large\n$")
+    message(FATAL_ERROR "a write past the file size limit: exit ${rc}, stderr: ${err}")
+  endif()
   file(SHA256 "${WORK}/w.bt" after)
-  if(NOT before STREQUAL after)
-    message(FATAL_ERROR "a failed write changed the earlier OctoMap file")
+  file(GLOB partial "${WORK}/w.bt.*")
+  if(NOT before STREQUAL after OR partial)
+    message(FATAL_ERROR "a failed write changed the earlier OctoMap file or left ${partial}")
   endif()
 elseif(CASE STREQUAL "plan_bad_bounds")
   # Goals are sampled inside the bounds: bounds that are not a box are refused before anything is sampled.

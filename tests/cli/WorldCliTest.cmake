@@ -100,7 +100,7 @@ elseif(CASE STREQUAL "bad_resolution")
     message(FATAL_ERROR "a failed generate must not write a file")
   endif()
 elseif(CASE STREQUAL "unwritable_output")
-  run(".*cannot open" world generate cave --seed 1 --out "${WORK}/no/such/dir/cave.bt")
+  run("cannot write the OctoMap file .*cave.bt.: No such file or directory" world generate cave --seed 1 --out "${WORK}/no/such/dir/cave.bt")
   run(".*extension" world generate cave --seed 1 --out "${WORK}/cave.txt")
 elseif(CASE STREQUAL "import_room")
   # The 6 x 4 x 3 m room with a pillar (tests/data/meshes): 60 free voxels at 1 m, 552 at 0.5 m.

@@ -298,7 +298,8 @@ TEST(WorldFiles, UnwritableOutputGivesAClearError)
     }
     catch (const errt::Exception &e)
     {
-        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot write the OctoMap file"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
     }
     EXPECT_THROW(w.save(dir.file("")), errt::Exception);  // a directory
     EXPECT_THROW(w.save(dir.file("cave.png")), errt::Exception);

@@ -2,6 +2,7 @@
 
 #include <ompl/datastructures/GreedyKCenters.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/datastructures/Permutation.h>
 
 #include <cstdint>
 
@@ -13,8 +14,9 @@ namespace errt
      *
      * GNAT's queries are exact, so the pivots change only the structure's shape, and with it which of several points
      * at exactly the same distance a k-nearest query keeps (e.g. duplicate vertices at a goal centre). With the
-     * seed, that too follows from the planner's seed. ERRT and SeededRRTstar use it unless a structure was set with
-     * setNearestNeighbors() before setup().
+     * seed, the shape follows from the planner's seed. (Among points at exactly the same distance GNAT also orders
+     * by address; that follows from the order of allocations, the same in every run of a program.) ERRT and
+     * SeededRRTstar use it unless a structure was set with setNearestNeighbors() before setup().
      */
     template <typename T>
     class SeededNearestNeighborsGNAT : public ompl::NearestNeighborsGNATNoThreadSafety<T>
@@ -23,12 +25,17 @@ namespace errt
         /** @brief An empty structure whose pivots come from @p seed. */
         explicit SeededNearestNeighborsGNAT(std::uint_fast32_t seed) { setSeed(seed); }
 
-        /** @brief Draw the next pivots from @p seed's stream (after clear(), the same shape for the same points). */
+        /**
+         * @brief Draw the next pivots from @p seed's stream, and restart the shuffle of the children a query visits
+         * (its own fixed-seed generator), so that after clear() the same points and queries give the same shape and
+         * the same answers as a fresh structure.
+         */
         void setSeed(std::uint_fast32_t seed)
         {
             SeededCenters centers(seed);
             centers.setDistanceFunction(this->pivotSelector_.getDistanceFunction());
             this->pivotSelector_ = centers;  // the base part: GNAT holds a GreedyKCenters by value
+            this->permutation_ = ompl::Permutation(this->maxDegree_);
         }
 
         /** @brief The seed of a planner's structure from the planner's own seed (a stream apart from the planner's). */
