@@ -277,16 +277,18 @@ TEST(PlanningMap, RaysBetweenVoxelCentresAreBlockedAlikeInBothDirections)
     PlanningMap map(tree, box({0, 0, 0}, {8, 8, 3}), opts(0.1, 0.0, false));
     std::mt19937 rng(9);
     std::uniform_int_distribution<int> xy(0, 15), z(0, 5);
-    std::size_t checked = 0;
+    std::size_t blocked = 0, free = 0;
     for (int k = 0; k < 20000; ++k)
     {
         const Vector3d a = map.centerOf(Vector3i(xy(rng), xy(rng), z(rng)));
         const Vector3d b = map.centerOf(Vector3i(xy(rng), xy(rng), z(rng)));
-        ASSERT_EQ(map.castRay(a, b, true, false).blocked, map.castRay(b, a, true, false).blocked)
-            << a.transpose() << " -> " << b.transpose();
-        ++checked;
+        const bool forward = map.castRay(a, b, true, false).blocked;
+        ASSERT_EQ(forward, map.castRay(b, a, true, false).blocked) << a.transpose() << " -> " << b.transpose();
+        ++(forward ? blocked : free);
     }
-    EXPECT_EQ(checked, 20000u);
+    // Both answers occur often: a ray cast that always said one of them would not pass.
+    EXPECT_GT(blocked, 1000u);
+    EXPECT_GT(free, 1000u);
 }
 
 TEST(PlanningMap, RayBlockedBySingleUnknownVoxel)

@@ -261,7 +261,7 @@ TEST(WorldFiles, CorruptDataNeverCrashes)
         }
     }
     EXPECT_GT(rejected, 100);
-    EXPECT_EQ(loaded + rejected, 300);
+    EXPECT_GT(loaded, 0) << "no corrupt file loaded: the check of a loaded one never ran";
 }
 
 TEST(WorldFiles, TrailingBytesAreIgnored)
