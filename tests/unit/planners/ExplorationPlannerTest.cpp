@@ -613,7 +613,14 @@ TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
     const auto &e = r.evaluations[static_cast<std::size_t>(r.selected)];
     EXPECT_GT(e.gain, 0u);
     EXPECT_TRUE(std::isfinite(e.actuation));
-    EXPECT_DOUBLE_EQ(e.total, e.lowerBound + p.kA * e.actuation);
+    // The paper's total, recomputed from the selected path's points (not from the evaluator's own fields).
+    double length = 0.0;
+    for (std::size_t k = 1; k < r.path.size(); ++k)
+        length += (r.path[k] - r.path[k - 1]).norm();
+    ASSERT_GT(length, 0.0);
+    EXPECT_NEAR(e.length, length, 1e-9 * length);
+    EXPECT_NEAR(e.total, p.kD * length - p.kNu * static_cast<double>(e.gain) + p.kA * e.actuation,
+                1e-9 * std::max(1.0, std::abs(e.total)));
 }
 
 TEST(ExplorationProblem, AnExcludedRRTstarPathIsNoCandidateAndNoExactSolution)
