@@ -10,6 +10,10 @@ namespace
     // the handler may touch it on any thread (the NMPC's helper threads receive signals too).
     std::atomic<int> receivedSignal{0};
     static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+    // The signals whose handler is ours (kIntBit, kTermBit): the handler resets those only, so that a signal that
+    // was ignored stays ignored.
+    constexpr int kIntBit = 1, kTermBit = 2;
+    std::atomic<int> handled{0};
     // A StopSignal lives (handlers installed); only touched by the thread that makes and destroys it.
     bool installed = false;
 
@@ -17,9 +21,18 @@ namespace
     {
         int none = 0;
         receivedSignal.compare_exchange_strong(none, signal);  // the first one is kept
-        // The next SIGINT or SIGTERM, of either kind, ends the process (signal() is async-signal-safe).
-        std::signal(SIGINT, SIG_DFL);
-        std::signal(SIGTERM, SIG_DFL);
+        // The next SIGINT or SIGTERM that we handle, of either kind, ends the process (sigaction is
+        // async-signal-safe).
+        struct sigaction fallback
+        {
+        };
+        fallback.sa_handler = SIG_DFL;
+        sigemptyset(&fallback.sa_mask);
+        const int ours = handled.load();
+        if ((ours & kIntBit) != 0)
+            sigaction(SIGINT, &fallback, nullptr);
+        if ((ours & kTermBit) != 0)
+            sigaction(SIGTERM, &fallback, nullptr);
     }
 }  // namespace
 
@@ -36,19 +49,26 @@ errt::cli::StopSignal::StopSignal()
     sigaddset(&action.sa_mask, SIGINT);  // neither interrupts the handler of the other
     sigaddset(&action.sa_mask, SIGTERM);
     action.sa_flags = SA_RESTART;
+    int ours = 0;
     for (const auto &[number, previous] :
          {std::make_pair(SIGINT, &previousInt_), std::make_pair(SIGTERM, &previousTerm_)})
     {
         sigaction(number, nullptr, previous);
         // A signal ignored when the process started (e.g. SIGINT of a background job of a script) stays ignored.
         if (previous->sa_handler != SIG_IGN)
-            sigaction(number, &action, nullptr);
+            ours |= number == SIGINT ? kIntBit : kTermBit;
     }
+    handled = ours;
+    if ((ours & kIntBit) != 0)
+        sigaction(SIGINT, &action, nullptr);
+    if ((ours & kTermBit) != 0)
+        sigaction(SIGTERM, &action, nullptr);
     installed = true;
 }
 
 errt::cli::StopSignal::~StopSignal()
 {
+    handled = 0;
     sigaction(SIGINT, &previousInt_, nullptr);
     sigaction(SIGTERM, &previousTerm_, nullptr);
     installed = false;

@@ -37,40 +37,59 @@ namespace
 void errt::detail::replaceFile(const std::string &path, const std::string &bytes, const std::string &what)
 {
     namespace fs = std::filesystem;
-    std::string target = path;
+    // A symbolic link (or a chain of them, dangling or not) is followed to the file it names.
+    fs::path target = path;
     std::error_code ec;
-    if (fs::is_symlink(path, ec))
+    for (int hops = 0; hops < 40 && fs::is_symlink(target, ec); ++hops)
     {
-        const fs::path resolved = fs::weakly_canonical(path, ec);
-        if (!ec)
-            target = resolved.string();
+        const fs::path next = fs::read_symlink(target, ec);
+        if (ec)
+            break;
+        target = next.is_absolute() ? next : target.parent_path() / next;
     }
     struct stat earlier
     {
     };
     const bool exists = ::stat(target.c_str(), &earlier) == 0;
-    if (exists && !S_ISREG(earlier.st_mode))
+    // A device or a folder, or a file with other hard links (a new file would leave them behind): in place.
+    if (exists && (!S_ISREG(earlier.st_mode) || earlier.st_nlink > 1))
         return writeInPlace(path, bytes, what);
+    // A file we may not write is not replaced behind its permissions.
+    if (exists && ::access(target.c_str(), W_OK) != 0)
+        fail(what, path, errno);
 
     // A name of our own next to the target: created exclusively, so no other file is ever written or removed.
     int fd = -1;
     std::string partial;
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
     {
-        partial = target + ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
+        partial = target.string() + ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
         fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd < 0 && errno != EEXIST)
             break;
     }
     if (fd < 0)
-        return writeInPlace(path, bytes, what);
+    {
+        // No file can be made next to it (a folder we may not write, a name too long for the suffix): in place.
+        // Any other reason (no space, no inodes) would make the in-place write fail too, after truncating.
+        const int error = errno;
+        if (error == EACCES || error == EPERM || error == ENAMETOOLONG || error == EROFS)
+            return writeInPlace(path, bytes, what);
+        fail(what, path, error);
+    }
     const auto abandon = [&](int error) {
         ::close(fd);
         ::unlink(partial.c_str());
         fail(what, path, error);
     };
-    if (exists && ::fchmod(fd, earlier.st_mode & 07777) != 0)
-        abandon(errno);
+    if (exists)
+    {
+        if (::fchmod(fd, earlier.st_mode & 07777) != 0)
+            abandon(errno);
+        // The owner and group too where we may set them (root); otherwise the new file is ours.
+        if (::fchown(fd, earlier.st_uid, earlier.st_gid) != 0 && errno != EPERM)
+            abandon(errno);
+    }
     for (std::size_t done = 0; done < bytes.size();)
     {
         const ::ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);

@@ -120,12 +120,13 @@ elseif(CASE STREQUAL "stopped_by_signal")
   # SIGTERM once the first run is reported: the second mission is cut short and not kept; the first run is, with
   # its report; bench.json says how many runs the folder holds and why; `bench merge` takes the folder. On the
   # built-in cave, whose missions take seconds (the two rooms might be done before the signal arrives).
-  execute_process(COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/StopWithSignal.sh" TERM "^run 1 of 2 .*: complete" "${WORK}"
+  execute_process(COMMAND /usr/bin/python3 "${CMAKE_CURRENT_LIST_DIR}/StopWithSignal.py" TERM "^run 1 of 2 .*: complete"
+                          "${WORK}"
                           "${ERRT}" bench exploration --runs 2 --planners errt --tunings greedy --worlds cave
                           --no-plots --out "${WORK}/b"
                   OUTPUT_VARIABLE status TIMEOUT ${TIMEOUT})
   file(READ "${WORK}/stderr.txt" err)
-  expect_match("${status}" "^sent TERM\nexit 143\n$")
+  expect_match("${status}" "^signal SIGTERM\n$")
   expect_match("${err}" "errt: error: stopped by SIGTERM after 1 of 2 runs; they are in ${WORK}/b/\n$")
   file(STRINGS "${WORK}/b/runs.csv" rows)
   list(LENGTH rows lines)

@@ -190,25 +190,17 @@ elseif(CASE STREQUAL "mission_inputs")
     message(FATAL_ERROR "a stale picture was left in the output folder")
   endif()
 elseif(CASE STREQUAL "stopped_by_signal")
-  # Ctrl-C after the first planning call (the progress line): the mission stops, writes what it has, exits 130.
+  # Ctrl-C after the first planning call (the progress line): the mission stops, writes what it has, ends by SIGINT.
   # On the built-in cave, which takes seconds to explore (the two rooms might be done before the signal arrives).
-  execute_process(COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/StopWithSignal.sh" INT "plans *1 " "${WORK}"
+  execute_process(COMMAND /usr/bin/python3 "${CMAKE_CURRENT_LIST_DIR}/StopWithSignal.py" INT "plans +1 " "${WORK}"
                           "${ERRT}" explore --world cave --no-plots --out "${WORK}/out"
                   OUTPUT_VARIABLE status TIMEOUT ${TIMEOUT})
   file(READ "${WORK}/stdout.txt" out)
   file(READ "${WORK}/stderr.txt" err)
-  # SIGINT, or SIGTERM where this test was started with SIGINT ignored (see StopWithSignal.sh). errt ends by the
-  # signal (so a shell's loop stops too): the exit status of a process killed by it.
-  if(status MATCHES "^sent INT\n")
-    set(name SIGINT)
-    set(code 130)
-  else()
-    set(name SIGTERM)
-    set(code 143)
-  endif()
-  expect_match("${status}" "\nexit ${code}\n$")
+  # errt ends by the signal after writing (so a shell's loop stops too), not by an exit status.
+  expect_match("${status}" "^signal SIGINT\n$")
   expect_match("${out}" "outcome stopped: stopped on request at")
-  expect_match("${err}" "errt: error: stopped by ${name}; the results so far are in ${WORK}/out/\n$")
+  expect_match("${err}" "errt: error: stopped by SIGINT; the results so far are in ${WORK}/out/\n$")
   file(READ "${WORK}/out/summary.json" summary)
   string(JSON outcome GET "${summary}" outcome)
   string(JSON calls GET "${summary}" planning_calls)

@@ -83,10 +83,14 @@ TEST(StopSignalDeathTest, TheNextSignalOfEitherKindEndsTheProcess)
 
 TEST(StopSignal, AnIgnoredSignalStaysIgnored)
 {
-    const SignalAction ignored(SIGINT, SIG_IGN);
+    const SignalAction ignored(SIGINT, SIG_IGN), termDefault(SIGTERM, SIG_DFL);
     const errt::cli::StopSignal stop;
     std::raise(SIGINT);
     EXPECT_FALSE(stop.received());
+    // Also after the other signal was taken (its handler resets only the signals it handles).
+    std::raise(SIGTERM);
+    EXPECT_EQ(stop.signal(), SIGTERM);
+    EXPECT_EQ(std::signal(SIGINT, SIG_IGN), SIG_IGN);
 }
 
 TEST(OutputFiles, AFileIsReplacedWithItsPermissionsAndThroughItsLink)
@@ -108,6 +112,20 @@ TEST(OutputFiles, AFileIsReplacedWithItsPermissionsAndThroughItsLink)
     errt::cli::writeTextFile(link, "third\n");
     EXPECT_TRUE(std::filesystem::is_symlink(link));
     EXPECT_EQ(read(path), "third\n");
+    // A dangling link (relative): the file it names is made, the link stays.
+    const auto dangling = scratch("dangling.txt");
+    std::filesystem::remove(dangling);
+    std::filesystem::create_symlink("made.txt", dangling);
+    errt::cli::writeTextFile(dangling, "made\n");
+    EXPECT_TRUE(std::filesystem::is_symlink(dangling));
+    EXPECT_EQ(read(scratch("made.txt")), "made\n");
+    // A file with another hard link is written in place: both names see the new text.
+    const auto hard = scratch("hard.txt");
+    std::filesystem::remove(hard);
+    std::filesystem::create_hard_link(path, hard);
+    errt::cli::writeTextFile(path, "fourth\n");
+    EXPECT_EQ(read(hard), "fourth\n");
+    std::filesystem::remove(hard);
     // A device is written in place: /dev/full fails with the system's reason.
     try
     {
@@ -123,7 +141,8 @@ TEST(OutputFiles, AFileIsReplacedWithItsPermissionsAndThroughItsLink)
     for (const auto &entry : std::filesystem::directory_iterator(path.parent_path()))
     {
         const std::string name = entry.path().filename().string();
-        EXPECT_TRUE(name == "keep.txt" || name == "link.txt") << "left behind: " << name;
+        EXPECT_TRUE(name == "keep.txt" || name == "link.txt" || name == "dangling.txt" || name == "made.txt")
+            << "left behind: " << name;
     }
     std::filesystem::remove_all(path.parent_path());
 }
