@@ -413,15 +413,12 @@ void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
 {
     localSeed_ = seed;
     rng_.setLocalSeed(seed);
-    if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT<Motion *>>(nn_))
-        gnat->setSeed(SeededNearestNeighborsGNAT<Motion *>::seedFor(seed));
+    SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed);
 }
 
 void errt::ERRT::setup()
 {
-    if (!nn_ && si_->getStateSpace()->isMetricSpace())
-        nn_ = std::make_shared<SeededNearestNeighborsGNAT<Motion *>>(
-            SeededNearestNeighborsGNAT<Motion *>::seedFor(localSeed_));
+    SeededNearestNeighborsGNAT<Motion *>::installIn(nn_, *si_->getStateSpace(), localSeed_);
     og::RRTstar::setup();
 }
 
@@ -429,8 +426,7 @@ void errt::ERRT::clear()
 {
     og::RRTstar::clear();
     rng_.setLocalSeed(localSeed_);
-    if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT<Motion *>>(nn_))
-        gnat->setSeed(SeededNearestNeighborsGNAT<Motion *>::seedFor(localSeed_));
+    SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, localSeed_);
     // A cleared planner starts the goal bias at the region's first goal again, so a re-solve with the same seeds
     // replays the same tree.
     if (pdef_)

@@ -10,7 +10,6 @@
 #include <iomanip>
 #include <system_error>
 
-#include <fcntl.h>
 #include <unistd.h>
 
 namespace
@@ -32,17 +31,9 @@ void errt::cli::createOutputFolder(const std::string &dir)
         throw CliError("cannot create the output folder " + dir + ": " + ec.message());
     if (!fs::is_directory(dir, ec))
         throw CliError("the output folder " + dir + " is not a folder");
-    // A probe file of our own (created exclusively: no other file is written or removed), removed at once.
-    int fd = -1;
+    // A probe file of our own, removed at once.
     std::string probe;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
-    {
-        probe = (fs::path(dir) / (".errt-write-test-" + std::to_string(::getpid()) + "-" + std::to_string(attempt)))
-                    .string();
-        fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            break;
-    }
+    const int fd = errt::detail::createOwnFile((fs::path(dir) / ".errt-write-test").string(), probe);
     if (fd < 0)
         throw CliError("cannot write into the output folder " + dir + reason());
     const bool written = ::write(fd, "errt\n", 5) == 5;

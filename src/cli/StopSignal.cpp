@@ -2,7 +2,7 @@
 
 #include <atomic>
 #include <stdexcept>
-#include <utility>
+#include <tuple>
 
 namespace
 {
@@ -49,20 +49,20 @@ errt::cli::StopSignal::StopSignal()
     sigaddset(&action.sa_mask, SIGINT);  // neither interrupts the handler of the other
     sigaddset(&action.sa_mask, SIGTERM);
     action.sa_flags = SA_RESTART;
+    const std::tuple<int, struct sigaction *, int> signals[] = {{SIGINT, &previousInt_, kIntBit},
+                                                                {SIGTERM, &previousTerm_, kTermBit}};
     int ours = 0;
-    for (const auto &[number, previous] :
-         {std::make_pair(SIGINT, &previousInt_), std::make_pair(SIGTERM, &previousTerm_)})
+    for (const auto &[number, previous, bit] : signals)
     {
         sigaction(number, nullptr, previous);
         // A signal ignored when the process started (e.g. SIGINT of a background job of a script) stays ignored.
         if (previous->sa_handler != SIG_IGN)
-            ours |= number == SIGINT ? kIntBit : kTermBit;
+            ours |= bit;
     }
-    handled = ours;
-    if ((ours & kIntBit) != 0)
-        sigaction(SIGINT, &action, nullptr);
-    if ((ours & kTermBit) != 0)
-        sigaction(SIGTERM, &action, nullptr);
+    handled = ours;  // before the handlers: the first signal resets exactly these
+    for (const auto &[number, previous, bit] : signals)
+        if ((ours & bit) != 0)
+            sigaction(number, &action, nullptr);
     installed = true;
 }
 

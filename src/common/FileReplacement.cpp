@@ -34,6 +34,19 @@ namespace
     }
 }  // namespace
 
+int errt::detail::createOwnFile(const std::string &prefix, std::string &name)
+{
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
+    {
+        name = prefix + "-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
+        fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST)
+            break;
+    }
+    return fd;
+}
+
 void errt::detail::replaceFile(const std::string &path, const std::string &bytes, const std::string &what)
 {
     namespace fs = std::filesystem;
@@ -58,16 +71,9 @@ void errt::detail::replaceFile(const std::string &path, const std::string &bytes
     if (exists && ::access(target.c_str(), W_OK) != 0)
         fail(what, path, errno);
 
-    // A name of our own next to the target: created exclusively, so no other file is ever written or removed.
-    int fd = -1;
+    // A name of our own next to the target.
     std::string partial;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
-    {
-        partial = target.string() + ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
-        fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            break;
-    }
+    const int fd = createOwnFile(target.string() + ".partial", partial);
     if (fd < 0)
     {
         // No file can be made next to it (a folder we may not write, a name too long for the suffix): in place.

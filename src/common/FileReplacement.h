@@ -15,4 +15,10 @@ namespace errt::detail
      * @throws errt::Exception "cannot write <what> '<path>': <the system's reason>".
      */
     void replaceFile(const std::string &path, const std::string &bytes, const std::string &what);
+
+    /**
+     * @brief A new file `<prefix>-<pid>-<n>` created exclusively for writing (so no other file is ever written or
+     * removed through it); its name in @p name. Returns its descriptor, or -1 with errno set.
+     */
+    int createOwnFile(const std::string &prefix, std::string &name);
 }  // namespace errt::detail

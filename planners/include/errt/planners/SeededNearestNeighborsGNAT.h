@@ -3,8 +3,10 @@
 #include <ompl/datastructures/GreedyKCenters.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/datastructures/Permutation.h>
+#include <ompl/base/StateSpace.h>
 
 #include <cstdint>
+#include <memory>
 
 namespace errt
 {
@@ -38,13 +40,32 @@ namespace errt
             this->permutation_ = ompl::Permutation(this->maxDegree_);
         }
 
-        /** @brief The seed of a planner's structure from the planner's own seed (a stream apart from the planner's). */
+        /**
+         * @brief For a planner's setup(): @p nn becomes a structure seeded from @p plannerSeed, unless it is set
+         * already (setNearestNeighbors()) or @p space is not a metric space (RRT* then picks another structure).
+         */
+        static void installIn(std::shared_ptr<ompl::NearestNeighbors<T>> &nn, const ompl::base::StateSpace &space,
+                              std::uint_fast32_t plannerSeed)
+        {
+            if (!nn && space.isMetricSpace())
+                nn = std::make_shared<SeededNearestNeighborsGNAT>(seedFor(plannerSeed));
+        }
+
+        /** @brief For a planner's clear() and setLocalSeed(): reseed @p nn from @p plannerSeed if it is one of these.
+         */
+        static void reseed(const std::shared_ptr<ompl::NearestNeighbors<T>> &nn, std::uint_fast32_t plannerSeed)
+        {
+            if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT>(nn))
+                gnat->setSeed(seedFor(plannerSeed));
+        }
+
+    private:
+        /** The structure's seed from the planner's (a stream apart from the planner's own). */
         static std::uint_fast32_t seedFor(std::uint_fast32_t plannerSeed)
         {
             return static_cast<std::uint_fast32_t>((plannerSeed + 0x9E3779B9u) & 0xFFFFFFFFu);
         }
 
-    private:
         /** GreedyKCenters with a seeded generator (its generator is protected). */
         class SeededCenters : public ompl::GreedyKCenters<T>
         {

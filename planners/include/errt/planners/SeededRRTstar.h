@@ -5,7 +5,6 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <cstdint>
-#include <memory>
 
 namespace errt
 {
@@ -29,15 +28,13 @@ namespace errt
         {
             seed_ = seed;
             rng_.setLocalSeed(seed);
-            reseedNearestNeighbors();
+            SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed_);
         }
 
         /** @brief RRTstar's setup, with a seeded GNAT on a metric space unless a structure was set before. */
         void setup() override
         {
-            if (!nn_ && si_->getStateSpace()->isMetricSpace())
-                nn_ = std::make_shared<SeededNearestNeighborsGNAT<Motion *>>(
-                    SeededNearestNeighborsGNAT<Motion *>::seedFor(seed_));
+            SeededNearestNeighborsGNAT<Motion *>::installIn(nn_, *si_->getStateSpace(), seed_);
             RRTstar::setup();
         }
 
@@ -45,16 +42,10 @@ namespace errt
         void clear() override
         {
             RRTstar::clear();
-            reseedNearestNeighbors();
+            SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed_);
         }
 
     private:
-        void reseedNearestNeighbors()
-        {
-            if (const auto gnat = std::dynamic_pointer_cast<SeededNearestNeighborsGNAT<Motion *>>(nn_))
-                gnat->setSeed(SeededNearestNeighborsGNAT<Motion *>::seedFor(seed_));
-        }
-
         std::uint_fast32_t seed_;
     };
 }  // namespace errt
