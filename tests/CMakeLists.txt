@@ -110,7 +110,7 @@ foreach(case complete pictures missing_world corrupt_world start_in_obstacle sta
   set_tests_properties(cli_explore_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 # `errt bench exploration` and `errt bench merge` on tests/data/two_rooms.bt (tests/cli/BenchCliTest.cmake).
-foreach(case shards_merge outputs bad_shard unknown_planner bad_tuning stopped_by_signal)
+foreach(case shards_merge outputs bad_shard unknown_planner bad_tuning stopped_by_signal late_signal)
   add_test(NAME cli_bench_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bench_${case} -DCASE=${case}

@@ -927,6 +927,9 @@ namespace
             writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(),
                            errt::cli::StopSignal::signalName(stoppedBy));
         }
+        // A signal after the last mission ended (while its run folder was written) stops nothing: the sweep is
+        // complete, and the process ends by that signal after the report.
+        const int lateSignal = stoppedBy == 0 ? stop->signal() : 0;
         stop.reset();
         const std::string written = writeReport(args.out, sweep, table, !args.noPlots);
         std::cout << "errt bench exploration: " << table.rows.size() << " runs; " << written << " in " << args.out
@@ -936,6 +939,11 @@ namespace
                 stoppedBy, std::string("stopped by ") + errt::cli::StopSignal::signalName(stoppedBy) + " after " +
                                std::to_string(table.rows.size()) + " of " + std::to_string(selected.size()) +
                                " runs; they are in " + args.out + "/");
+        if (lateSignal != 0)
+            throw CliError::stoppedBy(
+                lateSignal, std::string("stopped by ") + errt::cli::StopSignal::signalName(lateSignal) +
+                                " after the last run: the sweep is complete (" + std::to_string(table.rows.size()) +
+                                " of " + std::to_string(selected.size()) + " runs) in " + args.out + "/");
     }
 
     // ---------------------------------------------------------------------------------------------------------

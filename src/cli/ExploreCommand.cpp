@@ -165,7 +165,10 @@ namespace
         // Ctrl-C (or SIGTERM) during the mission stops it at its next step, and what it has is written; during the
         // writing it waits for the files; during the pictures it ends the process as usual (the files are there).
         errt::MissionSummary summary;
+        // A signal after the mission ended (during the writing) stops nothing: the results are complete, and the
+        // process ends by that signal once they are reported.
         int stoppedBy = 0;
+        int lateSignal = 0;
         {
             const errt::cli::StopSignal stop;
             summary = mission->run(progress, [&stop] { return stop.received(); });
@@ -174,6 +177,8 @@ namespace
             if (tty && !args.quiet)
                 std::cerr << std::endl;
             writeOutputs(args, world, options, *mission, summary, out);
+            if (stoppedBy == 0)
+                lateSignal = stop.signal();
         }
         std::string plotError;
         if (!args.noPlots)
@@ -210,6 +215,11 @@ namespace
             throw errt::cli::CliError::stoppedBy(stoppedBy, std::string("stopped by ") +
                                                                 errt::cli::StopSignal::signalName(stoppedBy) +
                                                                 "; the results so far are in " + out + "/");
+        if (lateSignal != 0)
+            throw errt::cli::CliError::stoppedBy(
+                lateSignal, std::string("stopped by ") + errt::cli::StopSignal::signalName(lateSignal) +
+                                " after the mission ended (" + errt::toString(summary.outcome) +
+                                "); its results are in " + out + "/");
     }
 }  // namespace
 

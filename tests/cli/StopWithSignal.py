@@ -2,7 +2,7 @@
 
 Runs COMMAND (stdout to WORKDIR/stdout.txt, stderr to WORKDIR/stderr.txt) with SIGINT and SIGTERM at their
 default action (even where this test was started with one ignored), waits until its stderr matches the regular
-expression PATTERN (at most 120 s), sends it SIGNAL (INT or TERM), waits for it and prints "signal <name>" when it
+expression PATTERN, or until the file PATH exists when PATTERN is "file:PATH" (at most 120 s), sends it SIGNAL (INT or TERM), waits for it and prints "signal <name>" when it
 ended by a signal, else "exit <status>". The command never outlives the script.
 """
 import pathlib
@@ -14,7 +14,13 @@ import time
 
 
 def main() -> int:
-    name, pattern, work = sys.argv[1], re.compile(sys.argv[2], re.MULTILINE), pathlib.Path(sys.argv[3])
+    name, work = sys.argv[1], pathlib.Path(sys.argv[3])
+    if sys.argv[2].startswith("file:"):
+        marker = pathlib.Path(sys.argv[2][len("file:"):])
+        ready = marker.exists
+    else:
+        pattern = re.compile(sys.argv[2], re.MULTILINE)
+        ready = lambda: pattern.search(err_path.read_text(errors="replace")) is not None
     command = sys.argv[4:]
     err_path = work / "stderr.txt"
 
@@ -27,9 +33,9 @@ def main() -> int:
         try:
             deadline = time.monotonic() + 120.0
             while time.monotonic() < deadline and process.poll() is None:
-                if pattern.search(err_path.read_text(errors="replace")):
+                if ready():
                     break
-                time.sleep(0.05)
+                time.sleep(0.02)
             if process.poll() is None:
                 process.send_signal(getattr(signal, "SIG" + name))
             status = process.wait(timeout=180.0)
