@@ -111,10 +111,15 @@ namespace errt
         /** @brief Linear solver of Ipopt's Newton steps (Frontal by default: measured 4x faster, docs/nmpc.md). */
         LinearSolver linearSolver{LinearSolver::Frontal};
         /**
-         * @brief Threads of NmpcSolver::solveAll() (>= 1): the solver's own plus threads - 1 helper solvers, each on
-         *        its own persistent thread. Only used with LinearSolver::Frontal (MUMPS solves run one at a time).
+         * @brief Threads of NmpcSolver::solveAll() (1..kMaxThreads): the solver's own plus threads - 1 helper
+         *        solvers, each on its own persistent thread (at most the machine's hardware threads run). It is also
+         *        the width of the exploration evaluator's rounds of solves, so it changes how many candidates are
+         *        solved, never which one is selected. Only used with LinearSolver::Frontal (MUMPS solves run one at
+         *        a time).
          */
         unsigned int threads{2};
+        /** @brief Upper bound of threads. */
+        static constexpr unsigned int kMaxThreads = 64;
         /** @brief Ipopt `mu_strategy`: true = adaptive, false = monotone. */
         bool adaptiveBarrier{false};
         /** @brief Ipopt `print_level` (0..12); 0 keeps Ipopt silent. */

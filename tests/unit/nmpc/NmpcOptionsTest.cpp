@@ -65,6 +65,11 @@ TEST(NmpcOptions, MessagesNameTheBrokenBound)
     expectInvalid([](O &o) { o.acceptableTolerance = 1e-9; }, "acceptable_tolerance must be >= tolerance");
     expectInvalid([](O &o) { o.maxIterations = 0; }, "max_iterations must be >= 1, got 0");
     expectInvalid([](O &o) { o.initialBarrier = -1; }, "initial_barrier must be > 0");
+    expectInvalid([](O &o) { o.threads = 0; }, "threads must be within [1, 64], got 0");
+    expectInvalid([](O &o) { o.threads = 65; }, "threads must be within [1, 64], got 65");
+    O o;
+    o.threads = O::kMaxThreads;
+    EXPECT_TRUE(o.isValid(nullptr));
 }
 
 TEST(NmpcOptions, ZeroStateWeightsArePositiveSemidefinite)
