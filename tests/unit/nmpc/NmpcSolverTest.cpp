@@ -527,7 +527,8 @@ TEST(NmpcSolver, TheParallelismFollowsTheOptionsNotTheMachine)
     // The evaluator's rounds are getParallelism() candidates wide: clamped to the hardware's threads, a one-core
     // machine solved other candidates than this one. More threads than cores still give the one-by-one answers.
     errt::NmpcOptions options;
-    options.threads = 2 * std::max(1u, std::thread::hardware_concurrency()) + 1;
+    options.threads =
+        std::min(errt::NmpcOptions::kMaxThreads, 2 * std::max(1u, std::thread::hardware_concurrency()) + 1);
     errt::NmpcSolver wide(uav(), options);
     EXPECT_EQ(wide.getParallelism(), options.threads);
     options.linearSolver = errt::NmpcOptions::LinearSolver::Mumps;
