@@ -105,6 +105,9 @@ void errt::detail::replaceFile(const std::string &path, const std::string &bytes
             abandon(n < 0 ? errno : EIO);
         done += static_cast<std::size_t>(n);
     }
+    // On the disk before the rename: after a power loss the name holds the earlier file or the complete new one.
+    if (::fsync(fd) != 0)
+        abandon(errno);
     if (::close(fd) != 0)
     {
         const int error = errno;
