@@ -14,6 +14,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
 
@@ -170,11 +171,16 @@ TEST(InformationGainObjective, RrtStarWithLengthPlusGainTermTerminates)
     goal[2] = 1.5;
     pdef->setStartAndGoalStates(start, goal, 0.1);
     pdef->setOptimizationObjective(multi);
+    ompl::RNG::setSeed(5);  // before the planner and its sampler are made
     og::RRTstar planner(si);
     planner.setProblemDefinition(pdef);
     planner.setup();
-    const auto status = planner.solve(ob::timedPlannerTerminationCondition(0.3));
-    ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    // 3000 iterations (the window is found in a few hundred), or 30 s if the iterations never end.
+    const auto status = planner.solve(ob::plannerOrTerminationCondition(
+        ob::PlannerTerminationCondition([&] { return planner.numIterations() >= 3000; }),
+        ob::timedPlannerTerminationCondition(30.0)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.numIterations(), 3000u);
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     EXPECT_NEAR(path->cost(multi).value(), path->length(), 1e-9);
 }
