@@ -10,7 +10,7 @@ add_executable(errt_micro_benchmarks
   BaselineBenchmarks.cpp
   BenchmarkMain.cpp
 )
-target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(errt_micro_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(errt_micro_benchmarks PRIVATE errt::errt benchmark::benchmark yaml-cpp errt_build_options)
 # The tuning rows of BM_ERRTCallVsRRTstar read the weights of the shipped presets.

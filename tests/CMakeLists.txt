@@ -118,9 +118,10 @@ foreach(case shards_merge outputs bad_shard unknown_planner bad_tuning stopped_b
   set_tests_properties(cli_bench_${case} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
 
-# The tuning file `errt explore` writes (tests/unit/cli), on the command-line tool's configuration sources.
+# The tuning file `errt explore` writes (tests/unit/cli), on the command-line tool's configuration sources, and the
+# internal order statistics (tests/unit/common).
 set(ERRT_CLI_DIR ${PROJECT_SOURCE_DIR}/src/cli)
-errt_add_test(test_cli_config unit/cli/TuningFileTest.cpp unit/cli/StopSignalTest.cpp
+errt_add_test(test_cli_config unit/cli/TuningFileTest.cpp unit/cli/StopSignalTest.cpp unit/common/OrderStatisticsTest.cpp
   ${ERRT_CLI_DIR}/PlannerConfig.cpp ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/MissionConfig.cpp
   ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/StopSignal.cpp ${ERRT_CLI_DIR}/OutputFiles.cpp)
 target_include_directories(test_cli_config PRIVATE ${ERRT_CLI_DIR} ${PROJECT_SOURCE_DIR}/src

@@ -17,6 +17,7 @@
 #include "OutputFiles.h"
 #include "StopSignal.h"
 #include "WorldSource.h"
+#include "common/OrderStatistics.h"
 
 #include <errt/Exception.h>
 #include <errt/mission/ExplorationMission.h>
@@ -436,11 +437,7 @@ namespace
     {
         values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
                      values.end());
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t m = values.size() / 2;
-        return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+        return errt::detail::median(std::move(values));
     }
 
     std::string fixed(double v, int digits = 1)

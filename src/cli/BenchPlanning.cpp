@@ -20,6 +20,7 @@
 #include "DataDirectories.h"
 #include "IntegerOption.h"
 #include "PlannerOptions.h"
+#include "common/OrderStatistics.h"
 #include "world/OcTreeFile.h"
 
 #include <errt/Exception.h>
@@ -235,15 +236,6 @@ namespace
         return out + "'";
     }
 
-    double medianOf(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
-
     double number(const std::map<std::string, std::string> &run, const std::string &key)
     {
         const auto it = run.find(key);
@@ -284,9 +276,10 @@ namespace
             }
             out << "  " << std::left << std::setw(22) << planner.name << std::right << std::setw(8)
                 << (std::to_string(solved) + "/" + std::to_string(planner.runs.size())) << std::fixed
-                << std::setprecision(3) << std::setw(11) << medianOf(time) << std::setprecision(2) << std::setw(10)
-                << medianOf(length) << std::setprecision(0) << std::setw(9) << medianOf(gain) << std::setprecision(2)
-                << std::setw(11) << medianOf(actuation) << std::setw(11) << medianOf(total) << "\n"
+                << std::setprecision(3) << std::setw(11) << errt::detail::median(time) << std::setprecision(2)
+                << std::setw(10) << errt::detail::median(length) << std::setprecision(0) << std::setw(9)
+                << errt::detail::median(gain) << std::setprecision(2) << std::setw(11)
+                << errt::detail::median(actuation) << std::setw(11) << errt::detail::median(total) << "\n"
                 << std::defaultfloat << std::setprecision(6);  // the stream's defaults again (the start lines)
         }
     }

@@ -1,6 +1,7 @@
 #include <errt/mission/ExplorationMission.h>
 
 #include "common/MessageText.h"
+#include "common/OrderStatistics.h"
 
 #include <errt/Exception.h>
 #include <errt/map/PlanningMap.h>
@@ -29,16 +30,6 @@ namespace
     {
         constexpr std::uint64_t range = 0xfffffffeULL;
         return 1 + ((seed % range) * 100003ULL + call) % range;
-    }
-
-    double percentile(std::vector<double> values, double q)
-    {
-        if (values.empty())
-            return 0.0;
-        std::sort(values.begin(), values.end());
-        // Nearest rank.
-        const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-        return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
     }
 
     /** Angle [rad] between @p velocity and the path's initial direction (towards its first point 0.5 m away);
@@ -398,8 +389,8 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, con
     summary.flightTime = vehicle.time();
     summary.chargedPlanningTime = charged;
     summary.distance = vehicle.distance();
-    summary.planningTimeP50 = percentile(callTimes, 0.5);
-    summary.planningTimeP95 = percentile(callTimes, 0.95);
+    summary.planningTimeP50 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.5);
+    summary.planningTimeP95 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.95);
     summary.planningTimeMax = callTimes.empty() ? 0.0 : *std::max_element(callTimes.begin(), callTimes.end());
     sampleCoverage();
     return summary;
