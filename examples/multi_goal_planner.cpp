@@ -53,6 +53,7 @@ int main()
     auto planner = std::make_shared<errt::ERRT>(si);
     planner->setIterations(1500);
     ss.setPlanner(planner);
+    // The 1500 iterations end the call (milliseconds on this map); the 5 s only bound it on a slower problem.
     const ompl::base::PlannerStatus status = ss.solve(5.0);
 
     std::cout << "status: " << status.asString() << "\n";
