@@ -330,9 +330,9 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
     for (std::size_t i = 0; i < candidates.size(); ++i)
     {
         Candidate &c = candidates[i];
-        if (!c.reached || !c.path || c.path->getStateCount() == 0)
+        if (!c.reached || !c.path || !Candidate::moves(*c.path))
         {
-            c.cost = nan;
+            c.cost = nan;  // unreached, not improved (interrupted), or nothing to fly (as ExplorationEvaluator)
             continue;
         }
         terms[i] = objective.boundTerms(*c.path);
@@ -350,7 +350,7 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
         return la < lb || (la == lb && a < b);
     });
     double best = std::numeric_limits<double>::infinity();
-    bool solvedAny = false;
+    bool solvedAny = false;  // a solve was attempted (converged or not), as ExplorationEvaluator counts its solves
     // Without pruning (the `pruning` parameter off) every candidate is solved; with it, a candidate whose bound
     // exceeds the best total so far cannot win and keeps cost +infinity.
     const auto canWin = [&](std::size_t i) { return !exploration_.pruning || terms[i].lowerBound() <= best; };
@@ -370,13 +370,13 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
             break;
         }
         objective.solveActuation(*candidates[i].path, terms[i]);
+        solvedAny = true;
         if (!NmpcSummary::isSuccess(terms[i].nmpcStatus) || !std::isfinite(terms[i].actuation) ||
             terms[i].actuation < 0.0)
         {
             candidates[i].cost = nan;
             continue;
         }
-        solvedAny = true;
         candidates[i].cost = terms[i].total;
         best = std::min(best, terms[i].total);
     }

@@ -1,4 +1,7 @@
+#include "common/MessageText.h"
+
 #include <errt/Exception.h>
+#include <errt/objectives/ExplorationObjective.h>
 #include <errt/map/StatePosition.h>
 #include <errt/planners/ExplorationEvaluator.h>
 
@@ -18,9 +21,9 @@ namespace
 
     std::string checkWeight(const char *name, double v)
     {
-        if (!std::isfinite(v) || v < 0.0)
-            return std::string("ExplorationEvaluator: parameter '") + name + "' is " + std::to_string(v) +
-                   "; it must be finite and >= 0";
+        if (!std::isfinite(v) || v < 0.0 || v > errt::ExplorationObjective::kMaxWeight)
+            return std::string("ExplorationEvaluator: parameter '") + name + "' is " + errt::detail::numberText(v) +
+                   "; it must be within [0, " + errt::detail::numberText(errt::ExplorationObjective::kMaxWeight) + "]";
         return {};
     }
 }  // namespace
@@ -101,6 +104,17 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
         evaluations_[i].goal = c.goal;
         if (!c.reached || !c.path || c.path->getStateCount() == 0)
         {
+            // Reached but not improved: the termination condition fired during the improvement.
+            if (c.reached && c.interrupted)
+                evaluations_[i].state = State::Interrupted;
+            c.cost = nan;
+            continue;
+        }
+        if (!Candidate::moves(*c.path))
+        {
+            evaluations_[i].state = State::NoMotion;
+            evaluations_[i].length = c.path->length();
+            c.length = evaluations_[i].length;
             c.cost = nan;
             continue;
         }
@@ -128,6 +142,7 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
         candidates[i].length = e.length;
         e.distanceCost = options_.distanceWeight * e.length;
         e.gain = gains[k];
+        e.gainComputed = true;
         candidates[i].informationGain = static_cast<double>(e.gain);
         e.explorationCost = -options_.gainWeight * static_cast<double>(e.gain);
         e.lowerBound = e.distanceCost + e.explorationCost;
@@ -233,6 +248,8 @@ const char *errt::toString(ExplorationEvaluator::State state)
     {
         case ExplorationEvaluator::State::NotReached:
             return "not_reached";
+        case ExplorationEvaluator::State::NoMotion:
+            return "no_motion";
         case ExplorationEvaluator::State::NoGain:
             return "no_gain";
         case ExplorationEvaluator::State::Pruned:

@@ -1,5 +1,7 @@
 #include <errt/planners/ExplorationParameters.h>
 
+#include <errt/objectives/ExplorationObjective.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -43,9 +45,9 @@ std::string errt::ExplorationParameters::validate() const
         inRange("r_s", rS, 0.1, 1000.0, " m"),
         inRange("theta_s", thetaS, 0.01, 3.14, " rad"),
         inRange("l_s", lS, 0.0, 10.0, " m"),
-        inRange("K_d", kD, 0.0, 1e6),
-        inRange("K_nu", kNu, 0.0, 1e6),
-        inRange("K_a", kA, 0.0, 1e6),
+        inRange("K_d", kD, 0.0, ExplorationObjective::kMaxWeight),
+        inRange("K_nu", kNu, 0.0, ExplorationObjective::kMaxWeight),
+        inRange("K_a", kA, 0.0, ExplorationObjective::kMaxWeight),
         vectorInRange("Q_u", qU, 0.0, 1e6),
         vectorInRange("Q_du", qDu, 0.0, 1e6),
         countInRange<unsigned int>("iter", iter, 1, kMaxIterations),

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -44,6 +45,35 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** Why no candidate was selected, by the evaluation states of the goals. */
+    std::string noCandidateMessage(const std::vector<errt::ExplorationEvaluator::Evaluation> &evaluations)
+    {
+        using State = errt::ExplorationEvaluator::State;
+        std::size_t reached = 0;
+        std::map<State, std::size_t> count;
+        for (const auto &e : evaluations)
+        {
+            reached += e.state == State::NotReached ? 0 : 1;
+            ++count[e.state];
+        }
+        std::ostringstream out;
+        out << "no candidate: " << reached << " of " << evaluations.size() << " goals reached";
+        if (reached == 0)
+            return out.str();
+        const std::pair<State, const char *> causes[] = {{State::NoMotion, "path does not leave the start"},
+                                                         {State::NoGain, "no unknown space in view"},
+                                                         {State::Failed, "no converged NMPC solve"},
+                                                         {State::Interrupted, "not evaluated (termination condition)"}};
+        const char *separator = " (";
+        for (const auto &[state, text] : causes)
+            if (count[state] > 0)
+            {
+                out << separator << text << ": " << count[state];
+                separator = "; ";
+            }
+        return out.str() + (separator[0] == ';' ? ")" : "");
+    }
+
     double secondsSince(const ompl::time::point &start)
     {
         return ompl::time::seconds(ompl::time::now() - start);
@@ -407,7 +437,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
         evaluator.evaluate(result.candidates, ptc);
         result.selected = evaluator.getSelected();
         for (std::size_t i = 0; i < result.candidates.size(); ++i)
-            if (result.candidates[i].reached)
+            if (evaluator.getEvaluations()[i].gainComputed)
                 result.candidates[i].informationGain = static_cast<double>(evaluator.getEvaluations()[i].gain);
     }
     if (result.outcome != Outcome::InvalidStart)
@@ -438,8 +468,7 @@ errt::ExplorationProblem::Result errt::ExplorationProblem::solve(std::shared_ptr
             // As ERRT reports it: a tree path that reached a goal but was excluded is not a solution.
             if (result.status == ob::PlannerStatus::EXACT_SOLUTION)
                 result.status = ob::PlannerStatus::TIMEOUT;
-            result.message = "no candidate: none of " + std::to_string(goals.goals.size()) +
-                             " goals was reached with a path that sees unknown space and has a converged NMPC solve";
+            result.message = noCandidateMessage(result.evaluations);
         }
     }
     result.times.total = secondsSince(start);

@@ -143,7 +143,7 @@ namespace
             {
                 const auto &e = r.evaluations[i];
                 k["evaluation"] = errt::toString(e.state);
-                k["info_gain"] = c.reached ? nlohmann::json(e.gain) : nlohmann::json(nullptr);
+                k["info_gain"] = e.gainComputed ? nlohmann::json(e.gain) : nlohmann::json(nullptr);
                 k["lower_bound"] = number(e.lowerBound);
                 k["actuation"] = number(e.actuation);
                 k["nmpc_status"] = e.nmpcStatus == errt::NmpcSummary::Status::NotSolved

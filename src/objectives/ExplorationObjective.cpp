@@ -13,10 +13,11 @@ namespace
 {
     double checkedWeight(const char *name, double w)
     {
-        if (!std::isfinite(w) || w < 0.0)
+        if (!std::isfinite(w) || w < 0.0 || w > errt::ExplorationObjective::kMaxWeight)
         {
             std::ostringstream out;
-            out << "ExplorationObjective: weight '" << name << "' is " << w << "; it must be finite and >= 0";
+            out << "ExplorationObjective: weight '" << name << "' is " << w << "; it must be within [0, "
+                << errt::ExplorationObjective::kMaxWeight << "]";
             throw errt::Exception(out.str());
         }
         return w;

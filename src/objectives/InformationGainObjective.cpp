@@ -1,6 +1,7 @@
 #include <errt/objectives/InformationGainObjective.h>
 
 #include <errt/Exception.h>
+#include <errt/objectives/ExplorationObjective.h>
 
 #include <ompl/base/SpaceInformation.h>
 
@@ -35,10 +36,11 @@ errt::InformationGainObjective::InformationGainObjective(const ompl::base::Space
           << spacing;
         throw Exception(s.str());
     }
-    if (!std::isfinite(weight) || weight < 0.0)
+    if (!std::isfinite(weight) || weight < 0.0 || weight > ExplorationObjective::kMaxWeight)
     {
         std::ostringstream s;
-        s << "InformationGainObjective: weight K_nu must be finite and >= 0, got " << weight;
+        s << "InformationGainObjective: weight K_nu must be within [0, " << ExplorationObjective::kMaxWeight
+          << "], got " << weight;
         throw Exception(s.str());
     }
     description_ = "Information gain";

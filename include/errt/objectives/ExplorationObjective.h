@@ -48,6 +48,12 @@ namespace errt
     class ExplorationObjective : public ompl::base::MultiOptimizationObjective
     {
     public:
+        /**
+         * @brief The largest weight K_d, K_nu or K_a (also of ExplorationEvaluator and ExplorationParameters): it keeps
+         * every term and total finite (a weight near the largest double made K_d * length - K_nu * nu inf - inf).
+         */
+        static constexpr double kMaxWeight = 1e6;
+
         /** @brief The path-level terms of one path. */
         struct Terms
         {
@@ -67,7 +73,7 @@ namespace errt
          * @brief The objective on @p si (RealVectorStateSpace(3) or SE3StateSpace) with @p gain (its map snapshot
          * and sensor), @p solver and the vehicle's measured state @p state (the solver model's state), weights
          * K_d = @p kD, K_nu = @p kNu, K_a = @p kA.
-         * @throws errt::Exception for null pointers, a bad state, or a weight that is not finite and >= 0.
+         * @throws errt::Exception for null pointers, a bad state, or a weight outside [0, kMaxWeight].
          */
         ExplorationObjective(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const InformationGain> gain,
                              NmpcSolverPtr solver, const Eigen::VectorXd &state, double kD = 1.0, double kNu = 1.0,

@@ -45,7 +45,7 @@ namespace errt
          * interpolated every @p spacing metres (0: use the path's states as they are), weighted by @p weight
          * (K_nu).
          * @throws errt::Exception for a null gain, another kind of space, a negative or non-finite spacing, or
-         * a negative or non-finite weight.
+         * a weight outside [0, ExplorationObjective::kMaxWeight].
          */
         InformationGainObjective(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const InformationGain> gain,
                                  double spacing = kDefaultSpacing, double weight = 1.0);

@@ -140,6 +140,7 @@ TEST(InformationGainObjective, BadInput)
     EXPECT_THROW(InformationGainObjective(si, gain, -0.1), errt::Exception);
     EXPECT_THROW(InformationGainObjective(si, gain, std::nan("")), errt::Exception);
     EXPECT_THROW(InformationGainObjective(si, gain, 0.75, -1.0), errt::Exception);
+    EXPECT_THROW(InformationGainObjective(si, gain, 0.75, 2e6), errt::Exception);
     auto se2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>());
     EXPECT_THROW(InformationGainObjective(se2, gain), errt::Exception);
 }

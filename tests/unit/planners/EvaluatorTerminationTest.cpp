@@ -90,6 +90,19 @@ TEST(ExplorationProblem, HonoursTheTerminationConditionInTheTreeAndInTheNmpcStag
     const auto t = problem.solve(known, world.bounds(), x0, p, ob::timedPlannerTerminationCondition(0.5));
     EXPECT_EQ(t.outcome, errt::ExplorationProblem::Outcome::Selected) << t.message;
     EXPECT_LT(t.times.total, 5.0);  // generous: ignoring the condition takes minutes
+    // The condition had fired when the improvement began: the first candidate is improved, the other reached ones
+    // are not evaluated (state interrupted, no gain), not "not reached".
+    std::size_t unimproved = 0;
+    for (std::size_t i = 0; i < t.candidates.size(); ++i)
+        if (t.candidates[i].reached && !t.candidates[i].path)
+        {
+            ++unimproved;
+            EXPECT_TRUE(t.candidates[i].interrupted) << "candidate " << i;
+            EXPECT_EQ(t.evaluations[i].state, errt::ExplorationEvaluator::State::Interrupted) << "candidate " << i;
+            EXPECT_FALSE(t.evaluations[i].gainComputed) << "candidate " << i;
+            EXPECT_TRUE(std::isnan(t.candidates[i].informationGain)) << "candidate " << i;
+        }
+    EXPECT_GT(unimproved, 0u);
 
     // NMPC stage, with pruning (the default): a condition that fires in the middle of the NMPC stage. The number of
     // times a call asks its condition is deterministic (one per tree iteration, one per improved candidate, one per

@@ -126,6 +126,11 @@ TEST(ExplorationObjective, IsAMultiObjectiveWhoseTreeCostIsTheWeightedLength)
     EXPECT_EQ(objective.stateCost(a.get()).value(), 0.0);
     EXPECT_FALSE(objective.isSatisfied(ob::Cost(-1e300)));  // no tree cost ends the tree early
     EXPECT_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, -1.0), errt::Exception);
+    // Above kMaxWeight (1e6): K_d = K_nu = 1e308 made the bound inf - inf = NaN.
+    EXPECT_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, 1e308, 1.0), errt::Exception);
+    EXPECT_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, 1.0, 2e6), errt::Exception);
+    EXPECT_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, 1.0, 1.0, 2e6), errt::Exception);
+    EXPECT_NO_THROW(errt::ExplorationObjective(setup.si, setup.gain, setup.solver, x0, 1e6, 1e6, 1e6));
     EXPECT_THROW(errt::ExplorationObjective(setup.si, nullptr, setup.solver, x0), errt::Exception);
 }
 
@@ -383,6 +388,49 @@ TEST(ExplorationProblem, LocalBoxAndMinimumGoalDistanceShapeTheGoals)
     {
         EXPECT_NE(std::string(e.what()).find("'min_goal_distance'"), std::string::npos) << e.what();
     }
+}
+
+TEST(ExplorationObjective, SolvesThatDoNotConvergeStillLetTheConditionStopTheNmpcStage)
+{
+    // One Ipopt iteration: no solve converges. ERRT's own evaluation consulted its condition only after a converged
+    // solve, so it then solved every candidate however long that took. It now counts attempted solves (as
+    // ExplorationEvaluator does). A first call counts the checks; the second fires at the last one, which is before
+    // the last candidate's solve: that candidate is improved but interrupted.
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    errt::NmpcOptions one = setup.solver->getOptions();
+    one.maxIterations = 1;
+    const auto failing = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), one);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, failing, x0, 1.0, 1.0);
+    errt::SeededRealVectorSampler::seedSpace(setup.si->getStateSpace(), 31);
+    const ob::ProblemDefinitionPtr pdef = setup.problem(cave, objective);
+    const auto planner = setup.planner(pdef);
+    planner->setLocalSeed(31);
+    std::size_t checks = 0;
+    planner->solve(ob::PlannerTerminationCondition([&checks] {
+        ++checks;
+        return false;
+    }));
+    std::size_t attempted = 0;
+    for (const errt::Candidate &c : planner->getCandidates())
+    {
+        EXPECT_FALSE(c.interrupted);
+        EXPECT_FALSE(std::isfinite(c.cost));
+        attempted += c.path && c.informationGain > 0.0 ? 1 : 0;
+    }
+    ASSERT_GE(attempted, 3u);
+    EXPECT_EQ(planner->getSelected(), -1);
+
+    planner->clear();
+    pdef->clearSolutionPaths();
+    std::size_t count = 0;
+    planner->solve(ob::PlannerTerminationCondition([&count, checks] { return ++count >= checks; }));
+    std::size_t improvedButInterrupted = 0;
+    for (const errt::Candidate &c : planner->getCandidates())
+        improvedButInterrupted += c.path && c.interrupted ? 1 : 0;
+    EXPECT_EQ(improvedButInterrupted, 1u);
+    EXPECT_TRUE(planner->wasInterrupted());
 }
 
 TEST(ExplorationObjective, AnUnconvergedSolveHasNoActuationAndNoTotal)

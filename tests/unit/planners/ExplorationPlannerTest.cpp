@@ -11,6 +11,7 @@
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/nmpc/UavModel.h>
 #include <errt/planners/ExplorationEvaluator.h>
+#include <errt/objectives/ExplorationObjective.h>
 #include <errt/planners/ExplorationProblem.h>
 #include <errt/sensor/LidarModel.h>
 #include <errt/sensor/SensorVisibility.h>
@@ -40,6 +41,7 @@
 #include <vector>
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace
 {
@@ -337,6 +339,57 @@ TEST(ExplorationEvaluator, SolvesThatDoNotConvergeAreExcluded)
     EXPECT_EQ(evaluator.getSelected(), -1);
 }
 
+TEST(ExplorationEvaluator, APathThatDoesNotLeaveTheStartIsNeverACandidate)
+{
+    // The start inside a goal's ball, and no vertex there that sees the goal: the improved path is the start alone.
+    // Where the start sees unknown space it costs no length and no actuation (total -K_nu nu), so it won before. Here
+    // a path of one state (and one of two coincident states) at a candidate's end, which sees unknown space: both
+    // are excluded (no_motion), and the choice is among the paths that move.
+    const Cave cave(1);
+    const std::vector<errt::Candidate> base = candidatesOf(cave, 5);
+    EvaluationSetup setup(cave, 20);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, x0);
+    std::vector<errt::Candidate> reference = base;
+    evaluator.evaluate(reference);
+    const int expected = evaluator.getSelected();
+    ASSERT_GE(expected, 0);
+
+    std::vector<errt::Candidate> c = base;
+    std::size_t stay = 0, still = 0;
+    for (std::size_t i = 0; i < c.size(); ++i)
+        if (c[i].reached && c[i].path && static_cast<int>(i) != expected)
+        {
+            const auto si = c[i].path->getSpaceInformation();
+            const ob::State *end = c[i].path->getState(c[i].path->getStateCount() - 1);
+            ASSERT_GT(setup.gain->gain(std::vector<Eigen::Vector3d>{positions(c[i]).back()}), 0u) << "candidate " << i;
+            auto start = std::make_shared<og::PathGeometric>(si, end);
+            if (stay == 0)
+                stay = i;
+            else if (still == 0)
+            {
+                start->append(end);  // two states, length 0
+                still = i;
+            }
+            else
+                break;
+            c[i].path = start;
+            c[i].length = 0.0;
+        }
+    ASSERT_GT(still, 0u);
+    evaluator.evaluate(c);
+    for (const std::size_t i : {stay, still})
+    {
+        const auto &e = evaluator.getEvaluations()[i];
+        EXPECT_EQ(e.state, errt::ExplorationEvaluator::State::NoMotion) << "candidate " << i;
+        EXPECT_STREQ(errt::toString(e.state), "no_motion");
+        EXPECT_FALSE(e.gainComputed);
+        EXPECT_TRUE(std::isnan(c[i].cost));
+        EXPECT_EQ(e.length, 0.0);
+    }
+    EXPECT_EQ(evaluator.getSelected(), expected);
+}
+
 TEST(ExplorationEvaluator, RejectsBadInput)
 {
     const Cave cave(1);
@@ -364,7 +417,8 @@ TEST(ExplorationEvaluator, RejectsBadInput)
         {"K_nu", &errt::ExplorationEvaluator::Options::gainWeight},
         {"K_a", &errt::ExplorationEvaluator::Options::actuationWeight}};
     for (const auto &[name, member] : weights)
-        for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -1.0})
+        for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -1.0, 1e308,
+                                 std::nextafter(errt::ExplorationObjective::kMaxWeight, 2e6)})
         {
             errt::ExplorationEvaluator::Options w;
             w.*member = bad;
@@ -645,6 +699,7 @@ TEST(ExplorationProblem, AnExcludedRRTstarPathIsNoCandidateAndNoExactSolution)
     errt::ExplorationProblem problem;
     const auto r = problem.solve(tree, bounds, errt::ExplorationProblem::uavState({2.5, 4.5, 1.5}), p);
     ASSERT_EQ(r.outcome, errt::ExplorationProblem::Outcome::NoCandidate) << r.message;
+    EXPECT_EQ(r.message, "no candidate: 1 of 10 goals reached (no unknown space in view: 1)");
     EXPECT_NE(r.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(r.status, ompl::base::PlannerStatus::TIMEOUT);
     EXPECT_TRUE(r.path.empty());

@@ -41,5 +41,14 @@ namespace errt
          * termination condition fired after the tree stage.
          */
         bool interrupted{false};
+
+        /**
+         * @brief Whether @p path leaves its first state (at least two states and a length > 0). The exploration
+         * evaluations exclude a path that does not: the robot would have nothing to fly.
+         */
+        static bool moves(const ompl::geometric::PathGeometric &path)
+        {
+            return path.getStateCount() >= 2 && path.length() > 0.0;
+        }
     };
 }  // namespace errt

@@ -25,8 +25,9 @@ namespace errt
      * comes from one NMPC solve along those points (the first n_p of them) from the measured state. K_a (default 1)
      * is not in the paper, whose cost is the plain sum (K_a = 1); it lets a caller weigh actuation or switch it off.
      *
-     * Candidates with nu == 0 are excluded (cost NaN): the paper requires J_e != 0, a path that sees nothing new
-     * does not explore.
+     * Candidates with nu == 0 are excluded (cost NaN), whatever the weights: a path that sees nothing new does not
+     * explore (the paper requires J_e != 0 at its K_nu > 0). So are paths that do not leave the start (one state, or
+     * length 0): they have nothing to fly.
      *
      * Exact lower-bound pruning (Options::pruning, on by default): J_a >= 0 and K_a >= 0, so
      * lowerBound = J_d + J_e is a lower bound on total, and total is computed as lowerBound + K_a * J_a (so the
@@ -54,11 +55,12 @@ namespace errt
         /** @brief Weights and switches. */
         struct Options
         {
-            /** K_d: weight of the path length (finite, >= 0). */
+            /** K_d: weight of the path length, in [0, ExplorationObjective::kMaxWeight]. */
             double distanceWeight{1.0};
-            /** K_nu: weight of the information gain (finite, >= 0). */
+            /** K_nu: weight of the information gain, in [0, ExplorationObjective::kMaxWeight]. */
             double gainWeight{1.0};
-            /** K_a: weight of the NMPC actuation cost J_a (finite, >= 0; the paper's cost has K_a = 1). */
+            /** K_a: weight of the NMPC actuation cost J_a, in [0, ExplorationObjective::kMaxWeight] (the paper's has
+             * 1). */
             double actuationWeight{1.0};
             /** Skip NMPC solves of candidates whose lower bound cannot win (exact; see the class description). */
             bool pruning{true};
@@ -68,22 +70,26 @@ namespace errt
         enum class State
         {
             NotReached,  ///< the goal was not reached: no path
+            NoMotion,    ///< the path does not leave the start (one state, or length 0): nothing to fly, excluded
+                         ///< (cost NaN); e.g. the start lies in the goal's ball and no vertex there sees the goal
             NoGain,      ///< nu == 0: excluded (cost NaN)
             Pruned,      ///< NMPC not solved: the lower bound already exceeds the best total (cost +infinity)
             Solved,      ///< NMPC solved: total is defined
             Failed,      ///< NMPC did not converge (status not Success / AcceptableLevel) or gave a non-finite or
                          ///< negative J_a: excluded (cost NaN)
-            Interrupted  ///< NMPC not solved: the termination condition fired first (cost NaN, Candidate::interrupted)
+            Interrupted  ///< not evaluated: the termination condition fired first, during the improvement (no path) or
+                         ///< before its NMPC solve (cost NaN, Candidate::interrupted)
         };
 
         /** @brief One candidate's evaluation. */
         struct Evaluation
         {
-            std::size_t goal{0};                                               ///< goal index (= candidate index)
-            State state{State::NotReached};                                    ///< see State
-            double length{std::numeric_limits<double>::quiet_NaN()};           ///< path length [m]
-            double distanceCost{std::numeric_limits<double>::quiet_NaN()};     ///< J_d = K_d * length
-            std::size_t gain{0};                                               ///< nu
+            std::size_t goal{0};                                            ///< goal index (= candidate index)
+            State state{State::NotReached};                                 ///< see State
+            double length{std::numeric_limits<double>::quiet_NaN()};        ///< path length [m]
+            double distanceCost{std::numeric_limits<double>::quiet_NaN()};  ///< J_d = K_d * length
+            std::size_t gain{0};                                            ///< nu (when gainComputed)
+            bool gainComputed{false};  ///< nu was computed: the candidate has a path that leaves the start
             double explorationCost{std::numeric_limits<double>::quiet_NaN()};  ///< J_e = -K_nu * nu
             double lowerBound{std::numeric_limits<double>::quiet_NaN()};       ///< J_d + J_e
             double actuation{std::numeric_limits<double>::quiet_NaN()};        ///< J_a; NaN unless solved
@@ -166,6 +172,6 @@ namespace errt
         bool interrupted_{false};
     };
 
-    /** @brief "not_reached", "no_gain", "pruned", "solved", "failed" or "interrupted". */
+    /** @brief "not_reached", "no_motion", "no_gain", "pruned", "solved", "failed" or "interrupted". */
     const char *toString(ExplorationEvaluator::State state);
 }  // namespace errt
