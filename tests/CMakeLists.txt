@@ -69,6 +69,7 @@ errt_add_test(test_planners
   unit/planners/MultiGoalPlannerTest.cpp
   unit/planners/ERRTParametersTest.cpp
   unit/planners/SeededNearestNeighborsTest.cpp
+  unit/planners/SeededRRTstarTest.cpp
 )
 errt_add_test(test_exploration_planner
   unit/planners/ExplorationPlannerTest.cpp

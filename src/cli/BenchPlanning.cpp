@@ -109,7 +109,7 @@ namespace
         {
             const unsigned int first = numIterations();
             const unsigned int limit = iterationLimit_;
-            return og::RRTstar::solve(ob::plannerOrTerminationCondition(
+            return errt::SeededRRTstar::solve(ob::plannerOrTerminationCondition(
                 ptc,
                 ob::PlannerTerminationCondition([this, first, limit] { return numIterations() - first >= limit; })));
         }

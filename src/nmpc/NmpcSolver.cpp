@@ -22,6 +22,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <locale>
 #include <sstream>
 
 namespace
@@ -136,6 +137,9 @@ public:
     {
         if (!model_)
             throw Exception("NmpcSolver: the dynamics model must not be null");
+        // The lock is made before the first solver is complete, so it is destroyed after every solver, static
+        // ones included (statics are destroyed in the reverse order of their construction).
+        (void)mumpsMutex();
         // No console journal unless asked for: Ipopt stays silent, banner included.
         app_ = new Ipopt::IpoptApplication(true, false);
         setOptions(options);
@@ -446,6 +450,10 @@ private:
                                 "' is set at every solve; use NmpcOptions::initialBarrier / warmStartBarrier / "
                                 "warmStartMultipliers (YAML solver.initial_barrier, warm_start_barrier, "
                                 "warm_start_multipliers)");
+            // The linear solver decides the MUMPS lock and the parallel solves: only through NmpcOptions.
+            if (name == "linear_solver")
+                throw Exception("NmpcSolver: Ipopt option 'linear_solver' is set from NmpcOptions::linearSolver "
+                                "(Frontal or Mumps)");
             ok &= setIpoptOption(name, value);
         }
         if (!ok)
@@ -459,6 +467,7 @@ private:
             throw Exception("NmpcSolver: unknown Ipopt option '" + name + "'");
         Ipopt::SmartPtr<Ipopt::OptionsList> opts = app_->Options();
         std::istringstream in(value);
+        in.imbue(std::locale::classic());  // "0.5" whatever the process's locale
         bool ok = false;
         switch (option->Type())
         {

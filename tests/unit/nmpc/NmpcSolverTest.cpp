@@ -351,6 +351,19 @@ TEST(NmpcSolver, SetOptionsIsAllOrNothingAndForgetsExtraIpoptOptions)
     {
         EXPECT_NE(std::string(e.what()).find("initialBarrier"), std::string::npos) << e.what();
     }
+    // linear_solver would switch to MUMPS behind the lock's back (two MUMPS solves at once abort the process).
+    errt::NmpcOptions linear;
+    linear.ipoptOptions["linear_solver"] = "mumps";
+    try
+    {
+        solver.setOptions(linear);
+        ADD_FAILURE() << "linear_solver accepted";
+    }
+    catch (const errt::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("NmpcOptions::linearSolver"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(errt::NmpcSolver(uav(), linear), errt::Exception);
 }
 
 TEST(NmpcSolver, IterationLimitIsFlaggedWithADefinedCost)

@@ -1,5 +1,8 @@
 #pragma once
 
+// OMPL 1.5's NearestNeighborsGNATNoThreadSafety.h uses std::cout without including <iostream>.
+#include <iostream>
+
 #include <ompl/datastructures/GreedyKCenters.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/datastructures/Permutation.h>
