@@ -20,9 +20,9 @@ int main()
 
     std::cout << "outcome: " << errt::toString(result.outcome) << " (" << result.message << ")\n";
     for (const auto &e : result.evaluations)
-        if (e.state != errt::ExplorationEvaluator::State::NotReached)
-            std::cout << "  goal " << e.goal << ": length " << e.length << " m, gain " << e.gain << " voxels, J_a "
-                      << e.actuation << ", total " << e.total
+        if (e.gainComputed)  // reached, with a path that leaves the start
+            std::cout << "  goal " << e.goal << " (" << errt::toString(e.state) << "): length " << e.length
+                      << " m, gain " << e.gain << " voxels, J_a " << e.actuation << ", total " << e.total
                       << (static_cast<int>(e.goal) == result.selected ? "  <- selected" : "") << "\n";
     std::cout << "selected path (" << result.path.size() << " points):";
     for (const auto &p : result.path)

@@ -106,7 +106,10 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
         {
             // Reached but not improved: the termination condition fired during the improvement.
             if (c.reached && c.interrupted)
+            {
                 evaluations_[i].state = State::Interrupted;
+                interrupted_ = true;
+            }
             c.cost = nan;
             continue;
         }

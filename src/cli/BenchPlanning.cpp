@@ -399,11 +399,7 @@ namespace
                         planner->setTerminableEvaluator(
                             [evaluator](std::vector<errt::Candidate> &candidates,
                                         const ompl::base::PlannerTerminationCondition &ptc) {
-                                evaluator->evaluate(candidates, ptc);
-                                const auto &evaluations = evaluator->getEvaluations();
-                                for (std::size_t i = 0; i < candidates.size() && i < evaluations.size(); ++i)
-                                    if (candidates[i].reached && candidates[i].path)
-                                        candidates[i].informationGain = static_cast<double>(evaluations[i].gain);
+                                evaluator->evaluate(candidates, ptc);  // sets the gains it computed
                             });
                     }
                     else
@@ -416,8 +412,13 @@ namespace
                         planner->setCandidateEvaluator([objective](std::vector<errt::Candidate> &candidates) {
                             for (errt::Candidate &c : candidates)
                             {
-                                if (!c.reached || !c.path || c.path->getStateCount() == 0)
+                                if (!c.reached || !c.path)
                                     continue;
+                                if (!errt::Candidate::moves(*c.path))  // nothing to fly, as in ERRT's evaluations
+                                {
+                                    c.cost = std::numeric_limits<double>::quiet_NaN();
+                                    continue;
+                                }
                                 const auto terms = objective->boundTerms(*c.path);
                                 c.informationGain = static_cast<double>(terms.gain);
                                 c.cost =

@@ -69,6 +69,12 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
          }},
         {"print_level",
          [&](const YAML::Node &n) { o.printLevel = static_cast<int>(yamlInteger(s, "solver.print_level", n, 12)); }},
+        {"linear_solver",
+         [&](const YAML::Node &n) {
+             o.linearSolver = yamlChoice(s, "solver.linear_solver", n, {"frontal", "mumps"}) == "mumps"
+                                  ? errt::NmpcOptions::LinearSolver::Mumps
+                                  : errt::NmpcOptions::LinearSolver::Frontal;
+         }},
         {"ipopt",
          [&](const YAML::Node &n) {
              if (!n.IsMap())
@@ -83,6 +89,9 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
                      throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
                                     ": set at every solve; use solver.initial_barrier, solver.warm_start_barrier "
                                     "or solver.warm_start_multipliers");
+                 if (name == "linear_solver")
+                     throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
+                                    ": use solver.linear_solver (frontal or mumps)");
                  o.ipoptOptions[name] = entry.second.Scalar();
              }
          }},

@@ -106,7 +106,8 @@ void errt::detail::replaceFile(const std::string &path, const std::string &bytes
         done += static_cast<std::size_t>(n);
     }
     // On the disk before the rename: after a power loss the name holds the earlier file or the complete new one.
-    if (::fsync(fd) != 0)
+    // Where the file system cannot sync (some FUSE and network mounts), the rename still protects a failed write.
+    if (::fsync(fd) != 0 && errno != EINVAL && errno != ENOTSUP && errno != ENOSYS)
         abandon(errno);
     if (::close(fd) != 0)
     {

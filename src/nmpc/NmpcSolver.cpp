@@ -326,22 +326,27 @@ public:
         while (helpers_.size() < helpers)
             helpers_.push_back(std::make_unique<Helper>(model_));
         std::atomic<std::size_t> next{0};
-        auto work = [&](Impl &impl) {
+        const std::function<void(Impl &)> work = [&](Impl &impl) {
             for (std::size_t i = next++; i < paths.size(); i = next++)
                 results[i] = impl.solve(*paths[i], x0, nullptr, true);
         };
-        for (std::size_t h = 0; h < helpers; ++h)
-            helpers_[h]->start(options_, work);
+        // Once a helper runs, this frame (results, next, paths) must outlive its work: an exception here (e.g. no
+        // memory for the next helper's copy of the options) ends the work at the next path and waits for the
+        // helpers that started before it is rethrown.
         std::exception_ptr error;
+        std::size_t started = 0;
         try
         {
+            for (; started < helpers; ++started)
+                helpers_[started]->start(options_, work);
             work(*this);
         }
         catch (...)
         {
             error = std::current_exception();
+            next = paths.size();
         }
-        for (std::size_t h = 0; h < helpers; ++h)
+        for (std::size_t h = 0; h < started; ++h)
         {
             std::exception_ptr e = helpers_[h]->wait();
             if (e && !error)
@@ -452,8 +457,9 @@ private:
                                 "warm_start_multipliers)");
             // The linear solver decides the MUMPS lock and the parallel solves: only through NmpcOptions.
             if (name == "linear_solver")
-                throw Exception("NmpcSolver: Ipopt option 'linear_solver' is set from NmpcOptions::linearSolver "
-                                "(Frontal or Mumps)");
+                throw Exception(
+                    "NmpcSolver: Ipopt option 'linear_solver' is set from NmpcOptions::linearSolver "
+                    "(Frontal or Mumps)");
             ok &= setIpoptOption(name, value);
         }
         if (!ok)
@@ -514,12 +520,12 @@ private:
         }
 
         /** Run @p work on the helper's solver (with @p options) on the helper thread. */
-        void start(const NmpcOptions &options, std::function<void(Impl &)> work)
+        void start(const NmpcOptions &options, const std::function<void(Impl &)> &work)
         {
             {
                 const std::lock_guard<std::mutex> lock(mutex_);
-                options_ = options;
-                work_ = std::move(work);
+                options_ = options;  // may throw (copies): then the helper stays idle
+                work_ = work;
                 busy_ = true;
                 error_ = nullptr;
             }
@@ -544,21 +550,33 @@ private:
                 wake_.wait(lock, [this] { return stop_ || busy_; });
                 if (stop_)
                     break;
-                const NmpcOptions options = options_;
-                std::function<void(Impl &)> work = std::move(work_);
-                lock.unlock();
                 std::exception_ptr error;
+                NmpcOptions options;
+                std::function<void(Impl &)> work;
                 try
                 {
-                    if (!impl)
-                        impl = std::make_unique<Impl>(model, options);
-                    else
-                        impl->setOptions(options);  // rebuilds only what changed
-                    work(*impl);
+                    options = options_;  // a copy: an exception goes back to wait(), not to std::terminate
+                    work = std::move(work_);
                 }
                 catch (...)
                 {
                     error = std::current_exception();
+                }
+                lock.unlock();
+                if (!error)
+                {
+                    try
+                    {
+                        if (!impl)
+                            impl = std::make_unique<Impl>(model, options);
+                        else
+                            impl->setOptions(options);  // rebuilds only what changed
+                        work(*impl);
+                    }
+                    catch (...)
+                    {
+                        error = std::current_exception();
+                    }
                 }
                 lock.lock();
                 error_ = error;

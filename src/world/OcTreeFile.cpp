@@ -9,15 +9,16 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <istream>
 #include <limits>
+#include <locale>
 #include <sstream>
 #include <system_error>
 
@@ -52,19 +53,12 @@ namespace errt::detail
             return out;
         }
 
-        // Shortest decimal form that reads back as the same double.
+        // Shortest decimal form that reads back as the same double, whatever the process's locale.
         std::string formatDouble(double x)
         {
-            char buf[64];
-            for (int p = 6; p <= 17; ++p)
-            {
-                std::snprintf(buf, sizeof(buf), "%.*g", p, x);
-                double y = 0.0;
-                auto r = std::from_chars(buf, buf + std::strlen(buf), y);
-                if (r.ec == std::errc() && y == x)
-                    break;
-            }
-            return buf;
+            std::array<char, 64> buffer{};
+            const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+            return std::string(buffer.data(), result.ptr);
         }
 
         // Walks the node data of a file without building anything: counts nodes, checks the depth and the length.
@@ -337,6 +331,7 @@ namespace errt::detail
         const bool binary = ext == ".bt";
 
         std::ostringstream os(std::ios::out | std::ios::binary);
+        os.imbue(std::locale::classic());  // "size 12345" also where the global locale groups digits
         os << (binary ? kBinaryHeader : kFullHeader) << "\n";
         os << "# (feel free to add / change comments, but leave the first line as it is!)\n";
         if (!description.empty())

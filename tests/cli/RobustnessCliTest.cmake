@@ -215,6 +215,16 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/mu.yaml" "solver:\n  ipopt:\n    mu_init: 0.1\n")
   run(".*mu.yaml:3: key 'solver.ipopt.mu_init': set at every solve; use solver.initial_barrier" nmpc
       --path "${WORK}/line.csv" --config "${WORK}/mu.yaml")
+  # The linear solver only through solver.linear_solver (it decides the MUMPS lock and the parallel solves).
+  file(WRITE "${WORK}/ls.yaml" "solver:\n  ipopt:\n    linear_solver: mumps\n")
+  run(".*ls.yaml:3: key 'solver.ipopt.linear_solver': use solver.linear_solver \\(frontal or mumps\\)" nmpc
+      --path "${WORK}/line.csv" --config "${WORK}/ls.yaml")
+  file(WRITE "${WORK}/bad_ls.yaml" "solver:\n  linear_solver: ma57\n")
+  run(".*bad_ls.yaml:2: key 'solver.linear_solver'.*frontal.*mumps" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/bad_ls.yaml")
+  file(WRITE "${WORK}/mumps.yaml" "solver:\n  linear_solver: mumps\n  print_level: 5\n")
+  run(ok nmpc --path "${WORK}/line.csv" --config "${WORK}/mumps.yaml")
+  expect_match("${OUT}${ERR}" "running with linear solver mumps")
   run("cannot read config file '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
 elseif(CASE STREQUAL "world_bad_input")
   bad_octomap_files()

@@ -538,7 +538,8 @@ TEST(NmpcSolver, SolveAllEqualsSolvingOneByOne)
 TEST(NmpcSolver, TheParallelismFollowsTheOptionsNotTheMachine)
 {
     // The evaluator's rounds are getParallelism() candidates wide: clamped to the hardware's threads, a one-core
-    // machine solved other candidates than this one. More threads than cores still give the one-by-one answers.
+    // machine solved other candidates than this one. More threads than cores (up to 31 cores; the bound is 64)
+    // still give the one-by-one answers.
     errt::NmpcOptions options;
     options.threads =
         std::min(errt::NmpcOptions::kMaxThreads, 2 * std::max(1u, std::thread::hardware_concurrency()) + 1);

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <locale>
 #include <random>
 #include <sstream>
 
@@ -61,6 +62,29 @@ TEST(WorldFiles, BinaryRoundTripKeepsVoxelsStartAndBytes)
     ASSERT_TRUE(plain.readBinary(dir.file("a.bt")));
     EXPECT_EQ(plain.getResolution(), 1.0);
     EXPECT_EQ(plain.size(), w.tree()->size());
+}
+
+TEST(WorldFiles, TheHeaderIsTheSameWhateverTheGlobalLocale)
+{
+    // A host program's global locale that groups digits and writes a decimal comma: the node count and the
+    // resolution used to follow it ("size 1.234", which errt's own reader then refused).
+    struct Comma : std::numpunct<char>
+    {
+        char do_decimal_point() const override { return ','; }
+        char do_thousands_sep() const override { return '.'; }
+        std::string do_grouping() const override { return "\3"; }
+    };
+    TempDir dir;
+    World w = paperCave();
+    w.save(dir.file("classic.bt"));
+    const std::locale previous = std::locale::global(std::locale(std::locale::classic(), new Comma));
+    std::ostringstream probe;
+    probe << 1234567 << ' ' << 0.5;
+    w.save(dir.file("comma.bt"));
+    std::locale::global(previous);
+    ASSERT_EQ(probe.str(), "1.234.567 0,5") << "the test locale was not in effect";
+    EXPECT_EQ(readBytes(dir.file("comma.bt")), readBytes(dir.file("classic.bt")));
+    EXPECT_TRUE(World::load(dir.file("comma.bt")).toGrid() == w.toGrid());
 }
 
 TEST(WorldFiles, FullOtRoundTrip)

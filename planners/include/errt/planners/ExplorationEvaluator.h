@@ -69,16 +69,16 @@ namespace errt
         /** @brief Why a candidate has or has no total. */
         enum class State
         {
-            NotReached,  ///< the goal was not reached: no path
-            NoMotion,    ///< the path does not leave the start (one state, or length 0): nothing to fly, excluded
-                         ///< (cost NaN); e.g. the start lies in the goal's ball and no vertex there sees the goal
-            NoGain,      ///< nu == 0: excluded (cost NaN)
-            Pruned,      ///< NMPC not solved: the lower bound already exceeds the best total (cost +infinity)
-            Solved,      ///< NMPC solved: total is defined
-            Failed,      ///< NMPC did not converge (status not Success / AcceptableLevel) or gave a non-finite or
-                         ///< negative J_a: excluded (cost NaN)
-            Interrupted  ///< not evaluated: the termination condition fired first, during the improvement (no path) or
-                         ///< before its NMPC solve (cost NaN, Candidate::interrupted)
+            NotReached,   ///< the goal was not reached: no path
+            NoGain,       ///< nu == 0: excluded (cost NaN)
+            Pruned,       ///< NMPC not solved: the lower bound already exceeds the best total (cost +infinity)
+            Solved,       ///< NMPC solved: total is defined
+            Failed,       ///< NMPC did not converge (status not Success / AcceptableLevel) or gave a non-finite or
+                          ///< negative J_a: excluded (cost NaN)
+            Interrupted,  ///< not evaluated: the termination condition fired first, during the improvement (no path)
+                          ///< or before its NMPC solve (cost NaN, Candidate::interrupted)
+            NoMotion      ///< the path does not leave the start (one state, or length 0): nothing to fly, excluded
+                          ///< (cost NaN); e.g. the start lies in the goal's ball and no vertex there sees the goal
         };
 
         /** @brief One candidate's evaluation. */
@@ -131,7 +131,10 @@ namespace errt
          */
         void evaluate(std::vector<Candidate> &candidates, const ompl::base::PlannerTerminationCondition &ptc);
 
-        /** @brief True when the last evaluate() stopped early at its termination condition. */
+        /**
+         * @brief True when the last evaluate() stopped early at its termination condition, or was given reached
+         * candidates that the planner had not improved because its condition fired (State::Interrupted).
+         */
         bool wasInterrupted() const { return interrupted_; }
 
         /** @brief A function for ERRT::setCandidateEvaluator that calls evaluate() on this object (which must outlive
@@ -172,6 +175,6 @@ namespace errt
         bool interrupted_{false};
     };
 
-    /** @brief "not_reached", "no_motion", "no_gain", "pruned", "solved", "failed" or "interrupted". */
+    /** @brief "not_reached", "no_gain", "pruned", "solved", "failed", "interrupted" or "no_motion". */
     const char *toString(ExplorationEvaluator::State state);
 }  // namespace errt

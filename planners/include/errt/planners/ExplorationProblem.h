@@ -80,8 +80,9 @@ namespace errt
         {
             Selected,             ///< a candidate was selected (PlannerStatus::EXACT_SOLUTION)
             ExplorationComplete,  ///< no free point of the map sees unknown space (GoalGenerator::NoGoalExists)
-            NoCandidate,          ///< goals exist, but none was reached, or every reached one sees nothing new or
-                                  ///< failed its NMPC solve
+            NoCandidate,          ///< goals exist, but none was reached, or every reached one sees nothing new,
+                                  ///< does not leave the start, failed its NMPC solve or was not evaluated (the
+                                  ///< termination condition); the message gives the count of each
             InvalidStart          ///< the robot is outside the bounds, in collision or in unknown space
         };
 
