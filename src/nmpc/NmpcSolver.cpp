@@ -608,8 +608,16 @@ private:
 };
 
 errt::NmpcSolver::NmpcSolver(std::shared_ptr<const DynamicsModel> model, const NmpcOptions &options)
-    : impl_(std::make_unique<Impl>(std::move(model), options))
+    : impl_(std::make_unique<Impl>(std::move(model), options)), thread_(std::this_thread::get_id())
 {
+}
+
+void errt::NmpcSolver::checkThread(const char *what) const
+{
+    if (std::this_thread::get_id() != thread_)
+        throw Exception(std::string("NmpcSolver::") + what +
+                        ": called on another thread than the one that made the solver (Ipopt 3.11 keeps per-thread "
+                        "state): make one solver per thread");
 }
 
 errt::NmpcSolver::~NmpcSolver() = default;
@@ -626,23 +634,27 @@ const errt::NmpcOptions &errt::NmpcSolver::getOptions() const
 
 void errt::NmpcSolver::setOptions(const NmpcOptions &options)
 {
+    checkThread("setOptions");
     impl_->setOptions(options);
 }
 
 errt::NmpcSummary errt::NmpcSolver::solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0)
 {
+    checkThread("solve");
     return impl_->solve(path, x0, nullptr);
 }
 
 errt::NmpcSummary errt::NmpcSolver::solve(const std::vector<Eigen::Vector3d> &path, const Eigen::VectorXd &x0,
                                           const std::vector<Eigen::VectorXd> &initialInputs)
 {
+    checkThread("solve");
     return impl_->solve(path, x0, &initialInputs);
 }
 
 std::vector<errt::NmpcSummary> errt::NmpcSolver::solveAll(
     const std::vector<const std::vector<Eigen::Vector3d> *> &paths, const Eigen::VectorXd &x0)
 {
+    checkThread("solveAll");
     return impl_->solveAll(paths, x0);
 }
 

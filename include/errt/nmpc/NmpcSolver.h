@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <thread>
 #include <vector>
 
 namespace errt
@@ -34,8 +35,9 @@ namespace errt
      * start). Numerical trouble never throws: it is reported by NmpcSummary::status, and the summary's costs
      * stay defined. Invalid input (empty or non-finite path or state, wrong dimensions) throws errt::Exception.
      *
-     * Thread safety: a solver must not be used from two threads at once, and should stay on one thread (Ipopt 3.11
-     * tags its objects from a thread-local counter). Separate solvers may be used from separate threads. With the
+     * Thread safety: a solver must not be used from two threads at once, and stays on the thread that made it
+     * (getThread(); Ipopt 3.11 tags its objects from a thread-local counter): setOptions(), solve() and solveAll()
+     * on another thread throw errt::Exception. Separate solvers may be used from separate threads. With the
      * default frontal linear solver (NmpcOptions::LinearSolver::Frontal) their solves run in parallel; with MUMPS
      * they run one at a time, since Debian's MUMPS 5.5 keeps global state and aborts the process when two
      * factorizations run concurrently (every MUMPS solve holds one process-wide lock; docs/nmpc.md). solveAll()
@@ -101,8 +103,18 @@ namespace errt
         /** @brief Forget the previous solution (used by NmpcOptions::InitialGuess::Previous). */
         void clearWarmStart();
 
+        /**
+         * @brief The thread that made this solver, the only one on which setOptions(), solve() and solveAll() may
+         *        run (they throw errt::Exception on another): Ipopt 3.11 tags its objects from a thread-local
+         *        counter, so its application on another thread could take a changed object for an unchanged one.
+         */
+        std::thread::id getThread() const { return thread_; }
+
     private:
+        void checkThread(const char *what) const;
+
         class Impl;
         std::unique_ptr<Impl> impl_;
+        std::thread::id thread_;
     };
 }  // namespace errt

@@ -474,6 +474,47 @@ TEST(NmpcSolver, SeparateSolversInSeparateThreads)
     }
 }
 
+TEST(NmpcSolver, StaysOnTheThreadThatMadeIt)
+{
+    // Ipopt 3.11 tags its objects from a thread-local counter: a solver used on another thread is refused.
+    errt::NmpcSolver solver(uav());
+    EXPECT_EQ(solver.getThread(), std::this_thread::get_id());
+    const std::vector<Eigen::Vector3d> path{{0, 0, 1.5}, {0.6, 0, 1.5}, {1.2, 0, 1.5}};
+    const Eigen::VectorXd x0 = uav()->restState(path.front());
+    std::string solveError, allError, optionsError;
+    std::thread other([&] {
+        try
+        {
+            solver.solve(path, x0);
+        }
+        catch (const errt::Exception &e)
+        {
+            solveError = e.what();
+        }
+        try
+        {
+            solver.solveAll({&path, &path}, x0);
+        }
+        catch (const errt::Exception &e)
+        {
+            allError = e.what();
+        }
+        try
+        {
+            solver.setOptions(errt::NmpcOptions());
+        }
+        catch (const errt::Exception &e)
+        {
+            optionsError = e.what();
+        }
+    });
+    other.join();
+    EXPECT_NE(solveError.find("NmpcSolver::solve: called on another thread"), std::string::npos) << solveError;
+    EXPECT_NE(allError.find("NmpcSolver::solveAll: called on another thread"), std::string::npos) << allError;
+    EXPECT_NE(optionsError.find("NmpcSolver::setOptions: called on another thread"), std::string::npos) << optionsError;
+    EXPECT_TRUE(solver.solve(path, x0).succeeded());  // still usable on its own thread
+}
+
 namespace
 {
     /** Paths like one ERRT call's candidates: a shared trunk, branches turning up to 90 degrees, climbs, 10-50 points.

@@ -803,6 +803,45 @@ TEST(ExplorationProblem, OneGoalIsPlannedAndSelected)
     EXPECT_LE((r.path.back() - r.goals[0]).norm(), p.goalRadius + 1e-9);
 }
 
+TEST(ExplorationProblem, OneProblemCalledFromAnotherThreadPlansAsOnItsFirst)
+{
+    // A host's thread pool: the same ExplorationProblem on another thread (one call at a time) makes a new NMPC
+    // solver there (a solver stays on its thread) and plans what it plans on the first thread.
+    const Cave cave(1);
+    const Eigen::VectorXd state = errt::ExplorationProblem::uavState(cave.start);
+    errt::ExplorationProblem problem;
+    const auto params = testParameters(43, 600, 12);
+    const auto first = problem.solve(cave.known, cave.world->bounds(), state, params);
+    errt::ExplorationProblem::Result moved;
+    std::string error;
+    std::thread other([&] {
+        try
+        {
+            moved = problem.solve(cave.known, cave.world->bounds(), state, params);
+        }
+        catch (const std::exception &e)
+        {
+            error = e.what();
+        }
+    });
+    other.join();
+    ASSERT_TRUE(error.empty()) << error;
+    const auto back = problem.solve(cave.known, cave.world->bounds(), state, params);
+    ASSERT_EQ(first.outcome, errt::ExplorationProblem::Outcome::Selected) << first.message;
+    const errt::ExplorationProblem::Result *results[] = {&moved, &back};
+    for (const errt::ExplorationProblem::Result *r : results)
+    {
+        EXPECT_EQ(r->selected, first.selected);
+        EXPECT_EQ(r->path, first.path);
+        EXPECT_EQ(r->nmpcSolves, first.nmpcSolves);
+        ASSERT_EQ(r->evaluations.size(), first.evaluations.size());
+        for (std::size_t i = 0; i < first.evaluations.size(); ++i)
+            EXPECT_TRUE(r->evaluations[i].actuation == first.evaluations[i].actuation ||
+                        (std::isnan(r->evaluations[i].actuation) && std::isnan(first.evaluations[i].actuation)))
+                << "candidate " << i;
+    }
+}
+
 TEST(ExplorationProblem, ConcurrentCallsPlanAsCallsOneAfterTheOther)
 {
     // Every random choice flows from the call's seed (no process-wide RNG state): two calls in two threads give

@@ -60,7 +60,8 @@ namespace errt
      * OMPL's stock RRTstar grows a tree for the same iterations on the same space, checker and MultiGoalRegion; its one
      * solution path (interpolated at the same spacing) is the only reached candidate and is evaluated the same way.
      *
-     * The NMPC solver is kept between calls (one Ipopt application); not thread-safe.
+     * The NMPC solver is kept between calls (one Ipopt application); a call on another thread than the last makes a
+     * new one there (a solver stays on its thread; the plan is the same). Not thread-safe: one call at a time.
      */
     class ExplorationProblem
     {
