@@ -37,7 +37,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <thread>
 
 using errt::detail::numberText;
 
@@ -244,9 +243,8 @@ namespace
         nmpcOptions.horizon = parameters.nP;
         nmpcOptions.inputWeights = parameters.qU;
         nmpcOptions.inputRateWeights = parameters.qDu;
-        // A new solver on a new thread (a solver stays on the thread that made it): e.g. a host's thread pool, or
-        // ompl::tools::Benchmark's run threads.
-        if (!solver || solver->getThread() != std::this_thread::get_id())
+        // A new solver on a new thread (a solver stays on the thread that made it), e.g. in a host's thread pool.
+        if (!solver || !solver->isOnItsThread())
             solver = std::make_shared<errt::NmpcSolver>(std::make_shared<const errt::UavModel>(), nmpcOptions);
         else
             solver->setOptions(nmpcOptions);

@@ -7,7 +7,8 @@ namespace errt::detail
     /**
      * @brief Write @p bytes to @p path so that a failed write leaves an earlier file as it was: into a new file next
      * to it (created exclusively, with the earlier file's mode, and its owner where that may be set), renamed over
-     * it once complete and on the disk (fsync). A symbolic link is followed (its target is replaced, the link stays). A file we may not
+     * it once complete and on the disk (fsync; where the file system cannot sync, the rename comes without it). A
+     * symbolic link is followed (its target is replaced, the link stays). A file we may not
      * write is an error, as for an ofstream. In place, as an ofstream would: a path that is not a regular file (a
      * device), a file with other hard links, or where no file can be made next to it (a folder that cannot be
      * written, a name too long for the suffix). ACLs and extended attributes of the earlier file are not copied; a

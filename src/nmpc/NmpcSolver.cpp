@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -123,6 +124,17 @@ namespace
      * destruction of Ipopt objects, which frees MUMPS instances) holds this lock: separate solvers are safe in
      * separate threads, but their solves run one at a time.
      */
+    /**
+     * The calling thread's number: 1, 2, ... in the order threads first ask, never given twice in the process (unlike
+     * std::thread::id, which a later thread may reuse). Process-wide by nature, as Ipopt's thread-local tags are.
+     */
+    std::uint64_t threadNumber()
+    {
+        static std::atomic<std::uint64_t> last{0};
+        thread_local const std::uint64_t number = ++last;
+        return number;
+    }
+
     std::mutex &mumpsMutex()
     {
         static std::mutex mutex;
@@ -608,13 +620,18 @@ private:
 };
 
 errt::NmpcSolver::NmpcSolver(std::shared_ptr<const DynamicsModel> model, const NmpcOptions &options)
-    : impl_(std::make_unique<Impl>(std::move(model), options)), thread_(std::this_thread::get_id())
+    : impl_(std::make_unique<Impl>(std::move(model), options)), thread_(threadNumber())
 {
+}
+
+bool errt::NmpcSolver::isOnItsThread() const
+{
+    return threadNumber() == thread_;
 }
 
 void errt::NmpcSolver::checkThread(const char *what) const
 {
-    if (std::this_thread::get_id() != thread_)
+    if (!isOnItsThread())
         throw Exception(std::string("NmpcSolver::") + what +
                         ": called on another thread than the one that made the solver (Ipopt 3.11 keeps per-thread "
                         "state): make one solver per thread");

@@ -53,12 +53,21 @@ namespace errt::detail
             return out;
         }
 
-        // Shortest decimal form that reads back as the same double, whatever the process's locale.
+        // The %g form with the fewest significant digits (6 to 17) that reads back as the same double, whatever
+        // the process's locale (printf's %g follows LC_NUMERIC).
         std::string formatDouble(double x)
         {
             std::array<char, 64> buffer{};
-            const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
-            return std::string(buffer.data(), result.ptr);
+            char *end = buffer.data();
+            for (int p = 6; p <= 17; ++p)
+            {
+                end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x, std::chars_format::general, p).ptr;
+                double y = 0.0;
+                const auto r = std::from_chars(buffer.data(), end, y);
+                if (r.ec == std::errc() && y == x)
+                    break;
+            }
+            return std::string(buffer.data(), end);
         }
 
         // Walks the node data of a file without building anything: counts nodes, checks the depth and the length.

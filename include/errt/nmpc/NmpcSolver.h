@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
-#include <thread>
 #include <vector>
 
 namespace errt
@@ -36,7 +36,7 @@ namespace errt
      * stay defined. Invalid input (empty or non-finite path or state, wrong dimensions) throws errt::Exception.
      *
      * Thread safety: a solver must not be used from two threads at once, and stays on the thread that made it
-     * (getThread(); Ipopt 3.11 tags its objects from a thread-local counter): setOptions(), solve() and solveAll()
+     * (isOnItsThread(); Ipopt 3.11 tags its objects from a thread-local counter): setOptions(), solve() and solveAll()
      * on another thread throw errt::Exception. Separate solvers may be used from separate threads. With the
      * default frontal linear solver (NmpcOptions::LinearSolver::Frontal) their solves run in parallel; with MUMPS
      * they run one at a time, since Debian's MUMPS 5.5 keeps global state and aborts the process when two
@@ -104,17 +104,19 @@ namespace errt
         void clearWarmStart();
 
         /**
-         * @brief The thread that made this solver, the only one on which setOptions(), solve() and solveAll() may
-         *        run (they throw errt::Exception on another): Ipopt 3.11 tags its objects from a thread-local
-         *        counter, so its application on another thread could take a changed object for an unchanged one.
+         * @brief Whether the calling thread is the one that made this solver, the only one on which setOptions(),
+         *        solve() and solveAll() may run (they throw errt::Exception on another): Ipopt 3.11 tags its objects
+         *        from a thread-local counter, so its application on another thread could take a changed object for an
+         *        unchanged one. Threads are told apart by a number never given twice in the process (a
+         *        std::thread::id may be reused by a later thread).
          */
-        std::thread::id getThread() const { return thread_; }
+        bool isOnItsThread() const;
 
     private:
         void checkThread(const char *what) const;
 
         class Impl;
         std::unique_ptr<Impl> impl_;
-        std::thread::id thread_;
+        std::uint64_t thread_;
     };
 }  // namespace errt

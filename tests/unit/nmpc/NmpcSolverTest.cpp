@@ -478,11 +478,13 @@ TEST(NmpcSolver, StaysOnTheThreadThatMadeIt)
 {
     // Ipopt 3.11 tags its objects from a thread-local counter: a solver used on another thread is refused.
     errt::NmpcSolver solver(uav());
-    EXPECT_EQ(solver.getThread(), std::this_thread::get_id());
+    EXPECT_TRUE(solver.isOnItsThread());
     const std::vector<Eigen::Vector3d> path{{0, 0, 1.5}, {0.6, 0, 1.5}, {1.2, 0, 1.5}};
     const Eigen::VectorXd x0 = uav()->restState(path.front());
     std::string solveError, allError, optionsError;
+    bool onIts = true;
     std::thread other([&] {
+        onIts = solver.isOnItsThread();
         try
         {
             solver.solve(path, x0);
@@ -509,10 +511,21 @@ TEST(NmpcSolver, StaysOnTheThreadThatMadeIt)
         }
     });
     other.join();
+    EXPECT_FALSE(onIts);
     EXPECT_NE(solveError.find("NmpcSolver::solve: called on another thread"), std::string::npos) << solveError;
     EXPECT_NE(allError.find("NmpcSolver::solveAll: called on another thread"), std::string::npos) << allError;
     EXPECT_NE(optionsError.find("NmpcSolver::setOptions: called on another thread"), std::string::npos) << optionsError;
     EXPECT_TRUE(solver.solve(path, x0).succeeded());  // still usable on its own thread
+
+    // A solver made on a thread that has ended is refused on a later thread, also where the system gives that
+    // thread the ended one's std::thread::id.
+    std::unique_ptr<errt::NmpcSolver> orphan;
+    std::thread maker([&] { orphan = std::make_unique<errt::NmpcSolver>(uav()); });
+    maker.join();
+    bool later = true;
+    std::thread user([&] { later = orphan->isOnItsThread(); });
+    user.join();
+    EXPECT_FALSE(later);
 }
 
 namespace

@@ -50,6 +50,31 @@ TEST(ExplorationEvaluator, StopsSolvingOnceTheTerminationConditionFires)
         EXPECT_TRUE(plain[i].cost == full[i].cost || (std::isnan(plain[i].cost) && std::isnan(full[i].cost)))
             << "candidate " << i << ": " << plain[i].cost << " vs " << full[i].cost;
 
+    // Reached candidates that the planner could not improve (its condition fired): interrupted, not not_reached,
+    // and the evaluation says it was interrupted although its own condition never fired.
+    std::vector<errt::Candidate> unimproved = planned.candidates;
+    std::size_t dropped = 0;
+    for (std::size_t i = 0; i < unimproved.size() && dropped < 3; ++i)
+        if (unimproved[i].reached && static_cast<int>(i) != fullSelected)
+        {
+            unimproved[i].path.reset();
+            unimproved[i].interrupted = true;
+            ++dropped;
+        }
+    ASSERT_EQ(dropped, 3u);
+    evaluator.evaluate(unimproved);
+    EXPECT_TRUE(evaluator.wasInterrupted());
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < unimproved.size(); ++i)
+        if (unimproved[i].reached && !unimproved[i].path)
+        {
+            ++marked;
+            EXPECT_EQ(evaluator.getEvaluations()[i].state, errt::ExplorationEvaluator::State::Interrupted);
+            EXPECT_FALSE(evaluator.getEvaluations()[i].gainComputed);
+        }
+    EXPECT_EQ(marked, 3u);
+    EXPECT_EQ(evaluator.getSelected(), fullSelected);
+
     // Already fired: one round of solves, the rest interrupted, the choice among those solved.
     std::vector<errt::Candidate> cut = planned.candidates;
     evaluator.evaluate(cut, ob::PlannerTerminationCondition([] { return true; }));

@@ -66,8 +66,9 @@ TEST(WorldFiles, BinaryRoundTripKeepsVoxelsStartAndBytes)
 
 TEST(WorldFiles, TheHeaderIsTheSameWhateverTheGlobalLocale)
 {
-    // A host program's global locale that groups digits and writes a decimal comma: the node count and the
-    // resolution used to follow it ("size 1.234", which errt's own reader then refused).
+    // A host program's global C++ locale that groups digits and writes a decimal comma: the node count used to
+    // follow it ("size 1.234", which errt's own reader then refused). (The numbers printf wrote followed the C
+    // locale, LC_NUMERIC, which needs an installed locale to test; they are now written with std::to_chars.)
     struct Comma : std::numpunct<char>
     {
         char do_decimal_point() const override { return ','; }

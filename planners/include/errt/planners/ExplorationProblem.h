@@ -61,7 +61,8 @@ namespace errt
      * solution path (interpolated at the same spacing) is the only reached candidate and is evaluated the same way.
      *
      * The NMPC solver is kept between calls (one Ipopt application); a call on another thread than the last makes a
-     * new one there (a solver stays on its thread; the plan is the same). Not thread-safe: one call at a time.
+     * new one there (a solver stays on its thread; the plan is the same; calls that alternate between threads pay
+     * for a new Ipopt application each time). Not thread-safe: one call at a time.
      */
     class ExplorationProblem
     {
@@ -118,7 +119,8 @@ namespace errt
             std::string message;                ///< one line on the outcome
         };
 
-        /** @brief A problem; the NMPC solver is created on the first solve(). */
+        /** @brief A problem; the NMPC solver is created by the first solve() or buildSetup(), and again by one on
+         *  another thread than the solver's. */
         ExplorationProblem();
         ~ExplorationProblem();
 
@@ -166,7 +168,7 @@ namespace errt
          * validator, sensor, goals (the same goals as solve()), objective and evaluator; the space's state sampler is
          * seeded with the seed, so a planner given the same local seed (e.g. ERRT::setLocalSeed(seed)) draws the same
          * samples for the same inputs. The evaluator and objective share this problem's NMPC solver: use one Setup at a
-         * time.
+         * time, on the thread that built it (the solver throws on another).
          * @throws errt::Exception as solve() does.
          */
         Setup buildSetup(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds,
