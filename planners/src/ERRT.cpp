@@ -350,7 +350,7 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
         return la < lb || (la == lb && a < b);
     });
     double best = std::numeric_limits<double>::infinity();
-    bool solvedAny = false;  // a solve was attempted (converged or not), as ExplorationEvaluator counts its solves
+    bool attempted = false;  // a solve was attempted (converged or not), as ExplorationEvaluator counts its solves
     // Without pruning (the `pruning` parameter off) every candidate is solved; with it, a candidate whose bound
     // exceeds the best total so far cannot win and keeps cost +infinity.
     const auto canWin = [&](std::size_t i) { return !exploration_.pruning || terms[i].lowerBound() <= best; };
@@ -359,7 +359,7 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
         const std::size_t i = order[k];
         if (!canWin(i))
             break;
-        if (solvedAny && ptc())
+        if (attempted && ptc())
         {
             // Interrupted: the candidates that could still have won; the others stay pruned.
             for (std::size_t r = k; r < order.size() && canWin(order[r]); ++r)
@@ -370,7 +370,7 @@ void errt::ERRT::evaluateWithObjective(std::vector<Candidate> &candidates,
             break;
         }
         objective.solveActuation(*candidates[i].path, terms[i]);
-        solvedAny = true;
+        attempted = true;
         if (!NmpcSummary::isSuccess(terms[i].nmpcStatus) || !std::isfinite(terms[i].actuation) ||
             terms[i].actuation < 0.0)
         {

@@ -21,7 +21,7 @@ namespace
 
     std::string checkWeight(const char *name, double v)
     {
-        if (!std::isfinite(v) || v < 0.0 || v > errt::ExplorationObjective::kMaxWeight)
+        if (!errt::ExplorationObjective::isValidWeight(v))
             return std::string("ExplorationEvaluator: parameter '") + name + "' is " + errt::detail::numberText(v) +
                    "; it must be within [0, " + errt::detail::numberText(errt::ExplorationObjective::kMaxWeight) + "]";
         return {};
@@ -113,11 +113,13 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
             c.cost = nan;
             continue;
         }
-        if (!Candidate::moves(*c.path))
+        // From the path itself: a caller's candidate may leave `length` at its default (infinity, and with K_d = 0 a
+        // NaN bound that would break the sort below).
+        evaluations_[i].length = c.path->length();
+        c.length = evaluations_[i].length;
+        if (!Candidate::moves(c.path->getStateCount(), c.length))
         {
             evaluations_[i].state = State::NoMotion;
-            evaluations_[i].length = c.path->length();
-            c.length = evaluations_[i].length;
             c.cost = nan;
             continue;
         }
@@ -139,10 +141,6 @@ void errt::ExplorationEvaluator::evaluate(std::vector<Candidate> &candidates,
     {
         const std::size_t i = reached[k];
         Evaluation &e = evaluations_[i];
-        // From the path itself: a caller's candidate may leave `length` at its default (infinity, and with K_d = 0 a
-        // NaN bound that would break the sort below).
-        e.length = candidates[i].path->length();
-        candidates[i].length = e.length;
         e.distanceCost = options_.distanceWeight * e.length;
         e.gain = gains[k];
         e.gainComputed = true;

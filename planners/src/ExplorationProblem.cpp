@@ -34,7 +34,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <map>
 #include <sstream>
 #include <string>
 
@@ -49,29 +48,21 @@ namespace
     std::string noCandidateMessage(const std::vector<errt::ExplorationEvaluator::Evaluation> &evaluations)
     {
         using State = errt::ExplorationEvaluator::State;
-        std::size_t reached = 0;
-        std::map<State, std::size_t> count;
-        for (const auto &e : evaluations)
-        {
-            reached += e.state == State::NotReached ? 0 : 1;
-            ++count[e.state];
-        }
-        std::ostringstream out;
-        out << "no candidate: " << reached << " of " << evaluations.size() << " goals reached";
-        if (reached == 0)
-            return out.str();
+        const auto count = [&](State state) {
+            return std::count_if(evaluations.begin(), evaluations.end(),
+                                 [state](const auto &e) { return e.state == state; });
+        };
         const std::pair<State, const char *> causes[] = {{State::NoMotion, "path does not leave the start"},
                                                          {State::NoGain, "no unknown space in view"},
                                                          {State::Failed, "no converged NMPC solve"},
                                                          {State::Interrupted, "not evaluated (termination condition)"}};
-        const char *separator = " (";
+        std::string why;
         for (const auto &[state, text] : causes)
-            if (count[state] > 0)
-            {
-                out << separator << text << ": " << count[state];
-                separator = "; ";
-            }
-        return out.str() + (separator[0] == ';' ? ")" : "");
+            if (const auto n = count(state); n > 0)
+                why += (why.empty() ? "" : "; ") + std::string(text) + ": " + std::to_string(n);
+        const auto reached = static_cast<std::ptrdiff_t>(evaluations.size()) - count(State::NotReached);
+        return "no candidate: " + std::to_string(reached) + " of " + std::to_string(evaluations.size()) +
+               " goals reached" + (why.empty() ? "" : " (" + why + ")");
     }
 
     double secondsSince(const ompl::time::point &start)

@@ -164,21 +164,17 @@ namespace
         };
         // Ctrl-C (or SIGTERM) during the mission stops it at its next step, and what it has is written; during the
         // writing it waits for the files; during the pictures it ends the process as usual (the files are there).
-        errt::MissionSummary summary;
         // A signal after the mission ended (during the writing) stops nothing: the results are complete, and the
         // process ends by that signal once they are reported.
-        int stoppedBy = 0;
-        int lateSignal = 0;
+        errt::MissionSummary summary;
+        int signal = 0;  // the first SIGINT or SIGTERM, during the mission or the writing
         {
             const errt::cli::StopSignal stop;
             summary = mission->run(progress, [&stop] { return stop.received(); });
-            if (summary.outcome == errt::MissionSummary::Outcome::Stopped)
-                stoppedBy = stop.signal();
             if (tty && !args.quiet)
                 std::cerr << std::endl;
             writeOutputs(args, world, options, *mission, summary, out);
-            if (stoppedBy == 0)
-                lateSignal = stop.signal();
+            signal = stop.signal();
         }
         std::string plotError;
         if (!args.noPlots)
@@ -211,15 +207,14 @@ namespace
                   << (args.noPlots || !plotError.empty() ? "" : ", coverage.png, map.png") << ")" << std::endl;
         if (!plotError.empty())
             std::cerr << "errt explore: warning: no pictures: " << plotError << std::endl;
-        if (stoppedBy != 0)
-            throw errt::cli::CliError::stoppedBy(stoppedBy, std::string("stopped by ") +
-                                                                errt::cli::StopSignal::signalName(stoppedBy) +
-                                                                "; the results so far are in " + out + "/");
-        if (lateSignal != 0)
+        if (signal != 0)
             throw errt::cli::CliError::stoppedBy(
-                lateSignal, std::string("stopped by ") + errt::cli::StopSignal::signalName(lateSignal) +
-                                " after the mission ended (" + errt::toString(summary.outcome) +
-                                "); its results are in " + out + "/");
+                signal, std::string("stopped by ") + errt::cli::StopSignal::signalName(signal) +
+                            (summary.outcome == errt::MissionSummary::Outcome::Stopped
+                                 ? "; the results so far are in "
+                                 : " after the mission ended (" + std::string(errt::toString(summary.outcome)) +
+                                       "); its results are in ") +
+                            out + "/");
     }
 }  // namespace
 

@@ -53,8 +53,8 @@ bool errt::NmpcOptions::isValid(std::string *error) const
     if (!std::isfinite(sampleTime) || sampleTime <= 0.0)
         return fail(error, "sampling time Ts must be > 0, got " + numberText(sampleTime));
     if (threads < 1 || threads > kMaxThreads)
-        return fail(error, "threads must be within [1, " + std::to_string(kMaxThreads) + "], got " +
-                               std::to_string(threads));
+        return fail(error,
+                    "threads must be within [1, " + std::to_string(kMaxThreads) + "], got " + std::to_string(threads));
 
     const Eigen::Index nu = inputReference.size();
     if (nu < 1)

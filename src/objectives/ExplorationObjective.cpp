@@ -13,7 +13,7 @@ namespace
 {
     double checkedWeight(const char *name, double w)
     {
-        if (!std::isfinite(w) || w < 0.0 || w > errt::ExplorationObjective::kMaxWeight)
+        if (!errt::ExplorationObjective::isValidWeight(w))
         {
             std::ostringstream out;
             out << "ExplorationObjective: weight '" << name << "' is " << w << "; it must be within [0, "

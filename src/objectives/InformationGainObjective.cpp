@@ -36,7 +36,7 @@ errt::InformationGainObjective::InformationGainObjective(const ompl::base::Space
           << spacing;
         throw Exception(s.str());
     }
-    if (!std::isfinite(weight) || weight < 0.0 || weight > ExplorationObjective::kMaxWeight)
+    if (!ExplorationObjective::isValidWeight(weight))
     {
         std::ostringstream s;
         s << "InformationGainObjective: weight K_nu must be within [0, " << ExplorationObjective::kMaxWeight

@@ -54,6 +54,9 @@ namespace errt
          */
         static constexpr double kMaxWeight = 1e6;
 
+        /** @brief Whether @p w is a valid weight: finite and within [0, kMaxWeight] (false for NaN). */
+        static bool isValidWeight(double w) { return w >= 0.0 && w <= kMaxWeight; }
+
         /** @brief The path-level terms of one path. */
         struct Terms
         {

@@ -48,7 +48,9 @@ namespace errt
          */
         static bool moves(const ompl::geometric::PathGeometric &path)
         {
-            return path.getStateCount() >= 2 && path.length() > 0.0;
+            return moves(path.getStateCount(), path.length());
         }
+        /** @brief moves() of a path of @p stateCount states and length @p length. */
+        static bool moves(std::size_t stateCount, double length) { return stateCount >= 2 && length > 0.0; }
     };
 }  // namespace errt
