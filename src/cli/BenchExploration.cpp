@@ -648,9 +648,10 @@ namespace
     }
 
     /** bench.json of a `bench exploration` folder: the sweep, the shard, the runs planned for it and the runs it
-     *  holds (@p stoppedBy: the signal that cut the sweep short, or empty). */
+     *  holds (@p stoppedBy: the signal that cut the sweep short, or empty; @p runError: the message of the mission
+     *  that ended it in an error, or empty). */
     void writeBenchJson(const fs::path &path, const Sweep &sweep, const std::string &shard, std::size_t runsPlanned,
-                        std::size_t runsHere, const std::string &stoppedBy)
+                        std::size_t runsHere, const std::string &stoppedBy, const std::string &runError = "")
     {
         nlohmann::json bench;
         bench["sweep"] = sweep.toJson();
@@ -660,6 +661,8 @@ namespace
         bench["runs_here"] = runsHere;
         if (!stoppedBy.empty())
             bench["stopped_by"] = stoppedBy;
+        if (!runError.empty())
+            bench["error"] = runError;
         errt::cli::writeTextFile(path, bench.dump(2) + "\n");
     }
 
@@ -824,6 +827,7 @@ namespace
         std::optional<errt::cli::StopSignal> stop;
         stop.emplace();
         int stoppedBy = 0;
+        std::string runError;  // the message of a mission that ended in an error (the sweep ends there)
         if (!args.quiet)
             std::cerr << "errt bench exploration: " << selected.size() << " of " << sweep.size() << " runs (shard "
                       << args.shard << ") into " << args.out << std::endl;
@@ -858,6 +862,12 @@ namespace
             {
                 stoppedBy = stop->signal();
                 break;  // a mission cut short is not a run of the sweep: not in runs.csv
+            }
+            if (summary.outcome == errt::MissionSummary::Outcome::Error)
+            {
+                // Not a run of the sweep either; the sweep ends there, with the runs before it and its report.
+                runError = head.str() + ": " + summary.message;
+                break;
             }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -916,17 +926,17 @@ namespace
         }
         errt::cli::closeOutputFile(runsOut, root / "runs.csv");
         errt::cli::closeOutputFile(coverageOut, root / "coverage.csv");
-        if (stoppedBy != 0)
+        if (stoppedBy != 0 || !runError.empty())
         {
             if (tty && !args.quiet)
                 std::cerr << std::endl;
             // The folder holds the finished runs only; `bench merge` names the missing ones.
             writeBenchJson(root / "bench.json", sweep, args.shard, selected.size(), table.rows.size(),
-                           errt::cli::StopSignal::signalName(stoppedBy));
+                           stoppedBy != 0 ? errt::cli::StopSignal::signalName(stoppedBy) : "", runError);
         }
         // A signal after the last mission ended (while its run folder was written) stops nothing: the sweep is
         // complete, and the process ends by that signal after the report.
-        const int lateSignal = stoppedBy == 0 ? stop->signal() : 0;
+        const int lateSignal = stoppedBy == 0 && runError.empty() ? stop->signal() : 0;
         stop.reset();
         const std::string written = writeReport(args.out, sweep, table, !args.noPlots);
         std::cout << "errt bench exploration: " << table.rows.size() << " runs; " << written << " in " << args.out
@@ -936,6 +946,9 @@ namespace
                 stoppedBy, std::string("stopped by ") + errt::cli::StopSignal::signalName(stoppedBy) + " after " +
                                std::to_string(table.rows.size()) + " of " + std::to_string(selected.size()) +
                                " runs; they are in " + args.out + "/");
+        if (!runError.empty())
+            throw CliError(runError + "; the sweep ends there: " + std::to_string(table.rows.size()) + " of " +
+                           std::to_string(selected.size()) + " runs are in " + args.out + "/");
         if (lateSignal != 0)
             throw CliError::stoppedBy(
                 lateSignal, std::string("stopped by ") + errt::cli::StopSignal::signalName(lateSignal) +

@@ -162,6 +162,8 @@ namespace
                  << log.plans.back().times.total << " s (" << errt::toString(log.plans.back().outcome) << ")";
             std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
         };
+        // An error during the mission (outcome `error`) keeps what it has too: written and printed, then the command
+        // fails with its message.
         // Ctrl-C (or SIGTERM) during the mission stops it at its next step, and what it has is written; during the
         // writing it waits for the files; during the pictures it ends the process as usual (the files are there).
         // A signal after the mission ended (during the writing) stops nothing: the results are complete, and the
@@ -215,6 +217,9 @@ namespace
                                  : " after the mission ended (" + std::string(errt::toString(summary.outcome)) +
                                        "); its results are in ") +
                             out + "/");
+        if (summary.outcome == errt::MissionSummary::Outcome::Error)
+            throw errt::cli::CliError("the mission ended in an error: " + summary.message +
+                                      "; the results so far are in " + out + "/");
     }
 }  // namespace
 

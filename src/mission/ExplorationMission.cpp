@@ -175,211 +175,241 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, con
         log_.trajectory.push_back(s);
     };
 
-    discovery_->revealAround(start_, options_.initialKnownRadius);
-    discovery_->observe(start_);
-    noteCoverage();
-    sampleCoverage();
-    sampleTrajectory();
-
-    std::vector<double> callTimes;
-    unsigned int failures = 0;
-    bool flying = false;             // a path is being followed
-    bool replannedInFlight = false;  // the current path already had its in-flight replan
-    double pathDeadline = 0.0;       // flight time after which the current path is abandoned
-    bool done = false;
-
-    // One planning call from the measured state; returns true when a path was selected and handed to the follower.
-    const auto plan = [&](bool inFlight) {
-        ExplorationProblem::Parameters p = params;
-        p.seed = callSeed(options_.seed, log_.plans.size());
-        // Retries after failures: more iterations (up to 32x, and never past the planner's limit), new seed.
-        p.iter = static_cast<unsigned int>(std::min<std::uint64_t>(std::uint64_t{params.iter} << std::min(failures, 5u),
-                                                                   ExplorationProblem::Parameters::kMaxIterations));
-        // Retries sample goals in the whole known map: a local box may hold goals the tree cannot reach.
-        if (failures > 0)
-            p.localBox = false;
-        const Eigen::VectorXd state = vehicle.measuredState();
-        const auto t0 = Clock::now();
-        const ExplorationProblem::Result result = problem.solve(discovery_->knownMap(), world_.bounds(), state, p);
-        const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-
-        MissionLog::PlanRecord record;
-        record.time = missionTime();
-        record.inFlight = inFlight;
-        record.outcome = result.outcome;
-        record.times = result.times;
-        record.goals = result.goals.size();
-        record.reached = static_cast<std::size_t>(std::count_if(result.candidates.begin(), result.candidates.end(),
-                                                                [](const Candidate &c) { return c.reached; }));
-        record.goalFallback = result.goalFallback;
-        record.iterations = p.iter;
-        record.coverage = discovery_->coverage();
-
-        callTimes.push_back(wall);
-        summary.planningTime += wall;
-        // The clock stops at the time limit: a call that would end after it is charged up to the limit only.
-        const double charge = options_.planningCharge < 0.0 ? wall : options_.planningCharge;
-        charged += std::min(charge, std::max(0.0, options_.timeLimit - missionTime()));
-        ++summary.planningCalls;
-        summary.inFlightReplans += inFlight ? 1 : 0;
-        summary.goalFallbacks += result.goalFallback ? 1 : 0;
-        summary.stageGoals += result.times.goals;
-        summary.stageTree += result.times.tree;
-        summary.stageImprove += result.times.improve;
-        summary.stageGain += result.times.gain;
-        summary.stageNmpc += result.times.nmpc;
-        summary.stageSelect += result.times.select;
-
-        bool selected = false;
-        // In flight, a path that starts by turning sharply away from the current velocity, or that leaves the
-        // vehicle a large velocity across its first direction, is not taken: the vehicle's momentum would carry it
-        // off the new path (towards walls the planner kept only robot_radius - body_radius away). The current path
-        // is kept; the next plan comes at its end.
-        bool sharpTurn = false;
-        if (inFlight && result.outcome == ExplorationProblem::Outcome::Selected)
-        {
-            const Eigen::Vector3d velocity = vehicle.trueState().segment<3>(3);
-            const double turn = initialTurn(result.path, velocity);
-            const double lateral = velocity.norm() * std::sin(std::min(turn, 0.5 * 3.14159265358979323846));
-            sharpTurn = turn > options_.maxInFlightTurn || lateral > options_.maxInFlightLateralSpeed;
-        }
-        record.rejectedTurn = sharpTurn;
-        if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2 && !sharpTurn)
-        {
-            selected = true;
-            record.selectedLength = pathLength(result.path);
-            if (result.selected >= 0 && static_cast<std::size_t>(result.selected) < result.evaluations.size())
-                record.selectedGain = result.evaluations[static_cast<std::size_t>(result.selected)].gain;
-            MissionLog::CandidateSet set;
-            set.time = record.time;
-            for (std::size_t i = 0; i < result.candidates.size(); ++i)
-            {
-                const Candidate &c = result.candidates[i];
-                if (!c.reached || !c.path)
-                    continue;
-                const StatePosition position(*c.path->getSpaceInformation()->getStateSpace());
-                std::vector<Eigen::Vector3d> points;
-                for (const auto *s : c.path->getStates())
-                    points.push_back(position.position(s));
-                if (static_cast<int>(i) == result.selected)
-                    set.selected = static_cast<int>(set.paths.size());
-                set.paths.push_back(std::move(points));
-            }
-            if (set.paths.empty())  // the baselines have one path and no candidates
-            {
-                set.paths.push_back(result.path);
-                set.selected = 0;
-            }
-            log_.lastCandidates = std::move(set);
-            follower.setPath(result.path);
-            flying = true;
-            replannedInFlight = false;
-            pathDeadline =
-                vehicle.time() + options_.pathTimeoutFactor * record.selectedLength / options_.follower.speed + 5.0;
-            failures = 0;
-        }
-        else
-        {
-            // The call that finds nothing left to explore is the mission's end, not a failed plan.
-            summary.failedPlans += result.outcome == ExplorationProblem::Outcome::ExplorationComplete ? 0 : 1;
-            summary.rejectedTurns += sharpTurn ? 1 : 0;
-            if (result.outcome == ExplorationProblem::Outcome::ExplorationComplete)
-            {
-                summary.outcome = MissionSummary::Outcome::Complete;
-                summary.message = "no candidate goal exists in the known map: exploration complete";
-                done = true;
-            }
-            else if (!inFlight && ++failures >= options_.maxFailedPlans)
-            {
-                summary.outcome = MissionSummary::Outcome::Stalled;
-                std::ostringstream out;
-                out << options_.maxFailedPlans << " plans in a row selected no path (last: " << toString(result.outcome)
-                    << ": " << result.message << ")";
-                summary.message = out.str();
-                done = true;
-            }
-        }
-        log_.plans.push_back(record);
-        sampleCoverage();
-        if (progress)
-        {
-            summary.coverageFinal = discovery_->coverage();
-            summary.missionTime = missionTime();
-            summary.distance = vehicle.distance();
-            progress(log_, summary);
-        }
-        return selected;
-    };
-
-    double nextScan = options_.sensorPeriod;
-    double nextTrajectory = options_.trajectoryPeriod;
-    double nextCoverage = options_.coveragePeriod;
-    while (!done)
+    std::vector<double> callTimes;  // wall-clock seconds of each planning call
+    // What ran when an exception came (for the Error outcome's message).
+    enum class Activity
     {
-        if (stopRequested && stopRequested())
-        {
-            summary.outcome = MissionSummary::Outcome::Stopped;
-            std::ostringstream out;
-            out << std::fixed << std::setprecision(1) << "stopped on request at " << missionTime()
-                << " s of mission time";
-            summary.message = out.str();
-            break;
-        }
-        if (missionTime() >= options_.timeLimit)
-        {
-            summary.outcome = MissionSummary::Outcome::TimeLimit;
-            summary.message = "the time limit came first";
-            break;
-        }
-        if (!flying)
-        {
-            plan(false);
-            continue;
-        }
-        // Fly one control period.
-        lastInput = follower.control(vehicle.measuredState(), options_.controlPeriod);
-        vehicle.step(lastInput, options_.controlPeriod);
-        if (vehicle.contactCount() > 0)
-        {
-            summary.outcome = MissionSummary::Outcome::Collision;
-            summary.collisions = vehicle.contactCount();
-            std::ostringstream out;
-            out << "the vehicle touched the ground truth at (" << vehicle.trueState().head<3>().transpose() << ")";
-            summary.message = out.str();
-            sampleTrajectory();
-            break;
-        }
-        const double t = vehicle.time();
-        if (t + 1e-9 >= nextScan)
-        {
-            discovery_->observe(vehicle.trueState().head<3>());
-            noteCoverage();
-            nextScan += options_.sensorPeriod;
-        }
-        if (t + 1e-9 >= nextTrajectory)
-        {
-            sampleTrajectory();
-            nextTrajectory += options_.trajectoryPeriod;
-        }
-        if (t + 1e-9 >= nextCoverage)
-        {
+        Simulation,
+        Planning,
+        Progress
+    } activity = Activity::Simulation;
+    try
+    {
+        discovery_->revealAround(start_, options_.initialKnownRadius);
+        discovery_->observe(start_);
+        noteCoverage();
+        sampleCoverage();
+        sampleTrajectory();
+
+        unsigned int failures = 0;
+        bool flying = false;             // a path is being followed
+        bool replannedInFlight = false;  // the current path already had its in-flight replan
+        double pathDeadline = 0.0;       // flight time after which the current path is abandoned
+        bool done = false;
+
+        // One planning call from the measured state; returns true when a path was selected and handed to the follower.
+        const auto plan = [&](bool inFlight) {
+            ExplorationProblem::Parameters p = params;
+            p.seed = callSeed(options_.seed, log_.plans.size());
+            // Retries after failures: more iterations (up to 32x, and never past the planner's limit), new seed.
+            p.iter = static_cast<unsigned int>(std::min<std::uint64_t>(
+                std::uint64_t{params.iter} << std::min(failures, 5u), ExplorationProblem::Parameters::kMaxIterations));
+            // Retries sample goals in the whole known map: a local box may hold goals the tree cannot reach.
+            if (failures > 0)
+                p.localBox = false;
+            const Eigen::VectorXd state = vehicle.measuredState();
+            const auto t0 = Clock::now();
+            activity = Activity::Planning;
+            const ExplorationProblem::Result result = problem.solve(discovery_->knownMap(), world_.bounds(), state, p);
+            activity = Activity::Simulation;
+            const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+
+            MissionLog::PlanRecord record;
+            record.time = missionTime();
+            record.inFlight = inFlight;
+            record.outcome = result.outcome;
+            record.times = result.times;
+            record.goals = result.goals.size();
+            record.reached = static_cast<std::size_t>(std::count_if(result.candidates.begin(), result.candidates.end(),
+                                                                    [](const Candidate &c) { return c.reached; }));
+            record.goalFallback = result.goalFallback;
+            record.iterations = p.iter;
+            record.coverage = discovery_->coverage();
+
+            callTimes.push_back(wall);
+            summary.planningTime += wall;
+            // The clock stops at the time limit: a call that would end after it is charged up to the limit only.
+            const double charge = options_.planningCharge < 0.0 ? wall : options_.planningCharge;
+            charged += std::min(charge, std::max(0.0, options_.timeLimit - missionTime()));
+            ++summary.planningCalls;
+            summary.inFlightReplans += inFlight ? 1 : 0;
+            summary.goalFallbacks += result.goalFallback ? 1 : 0;
+            summary.stageGoals += result.times.goals;
+            summary.stageTree += result.times.tree;
+            summary.stageImprove += result.times.improve;
+            summary.stageGain += result.times.gain;
+            summary.stageNmpc += result.times.nmpc;
+            summary.stageSelect += result.times.select;
+
+            bool selected = false;
+            // In flight, a path that starts by turning sharply away from the current velocity, or that leaves the
+            // vehicle a large velocity across its first direction, is not taken: the vehicle's momentum would carry it
+            // off the new path (towards walls the planner kept only robot_radius - body_radius away). The current path
+            // is kept; the next plan comes at its end.
+            bool sharpTurn = false;
+            if (inFlight && result.outcome == ExplorationProblem::Outcome::Selected)
+            {
+                const Eigen::Vector3d velocity = vehicle.trueState().segment<3>(3);
+                const double turn = initialTurn(result.path, velocity);
+                const double lateral = velocity.norm() * std::sin(std::min(turn, 0.5 * 3.14159265358979323846));
+                sharpTurn = turn > options_.maxInFlightTurn || lateral > options_.maxInFlightLateralSpeed;
+            }
+            record.rejectedTurn = sharpTurn;
+            if (result.outcome == ExplorationProblem::Outcome::Selected && result.path.size() >= 2 && !sharpTurn)
+            {
+                selected = true;
+                record.selectedLength = pathLength(result.path);
+                if (result.selected >= 0 && static_cast<std::size_t>(result.selected) < result.evaluations.size())
+                    record.selectedGain = result.evaluations[static_cast<std::size_t>(result.selected)].gain;
+                MissionLog::CandidateSet set;
+                set.time = record.time;
+                for (std::size_t i = 0; i < result.candidates.size(); ++i)
+                {
+                    const Candidate &c = result.candidates[i];
+                    if (!c.reached || !c.path)
+                        continue;
+                    const StatePosition position(*c.path->getSpaceInformation()->getStateSpace());
+                    std::vector<Eigen::Vector3d> points;
+                    for (const auto *s : c.path->getStates())
+                        points.push_back(position.position(s));
+                    if (static_cast<int>(i) == result.selected)
+                        set.selected = static_cast<int>(set.paths.size());
+                    set.paths.push_back(std::move(points));
+                }
+                if (set.paths.empty())  // the baselines have one path and no candidates
+                {
+                    set.paths.push_back(result.path);
+                    set.selected = 0;
+                }
+                log_.lastCandidates = std::move(set);
+                follower.setPath(result.path);
+                flying = true;
+                replannedInFlight = false;
+                pathDeadline =
+                    vehicle.time() + options_.pathTimeoutFactor * record.selectedLength / options_.follower.speed + 5.0;
+                failures = 0;
+            }
+            else
+            {
+                // The call that finds nothing left to explore is the mission's end, not a failed plan.
+                summary.failedPlans += result.outcome == ExplorationProblem::Outcome::ExplorationComplete ? 0 : 1;
+                summary.rejectedTurns += sharpTurn ? 1 : 0;
+                if (result.outcome == ExplorationProblem::Outcome::ExplorationComplete)
+                {
+                    summary.outcome = MissionSummary::Outcome::Complete;
+                    summary.message = "no candidate goal exists in the known map: exploration complete";
+                    done = true;
+                }
+                else if (!inFlight && ++failures >= options_.maxFailedPlans)
+                {
+                    summary.outcome = MissionSummary::Outcome::Stalled;
+                    std::ostringstream out;
+                    out << options_.maxFailedPlans
+                        << " plans in a row selected no path (last: " << toString(result.outcome) << ": "
+                        << result.message << ")";
+                    summary.message = out.str();
+                    done = true;
+                }
+            }
+            log_.plans.push_back(record);
             sampleCoverage();
-            nextCoverage += options_.coveragePeriod;
-        }
-        const Eigen::VectorXd measured = vehicle.measuredState();
-        if (follower.finished(measured) || t > pathDeadline)
+            if (progress)
+            {
+                summary.coverageFinal = discovery_->coverage();
+                summary.missionTime = missionTime();
+                summary.distance = vehicle.distance();
+                activity = Activity::Progress;
+                progress(log_, summary);
+                activity = Activity::Simulation;
+            }
+            return selected;
+        };
+
+        double nextScan = options_.sensorPeriod;
+        double nextTrajectory = options_.trajectoryPeriod;
+        double nextCoverage = options_.coveragePeriod;
+        while (!done)
         {
-            flying = false;
-            continue;
+            if (stopRequested && stopRequested())
+            {
+                summary.outcome = MissionSummary::Outcome::Stopped;
+                std::ostringstream out;
+                out << std::fixed << std::setprecision(1) << "stopped on request at " << missionTime()
+                    << " s of mission time";
+                summary.message = out.str();
+                break;
+            }
+            if (missionTime() >= options_.timeLimit)
+            {
+                summary.outcome = MissionSummary::Outcome::TimeLimit;
+                summary.message = "the time limit came first";
+                break;
+            }
+            if (!flying)
+            {
+                plan(false);
+                continue;
+            }
+            // Fly one control period.
+            lastInput = follower.control(vehicle.measuredState(), options_.controlPeriod);
+            vehicle.step(lastInput, options_.controlPeriod);
+            if (vehicle.contactCount() > 0)
+            {
+                summary.outcome = MissionSummary::Outcome::Collision;
+                summary.collisions = vehicle.contactCount();
+                std::ostringstream out;
+                out << "the vehicle touched the ground truth at (" << vehicle.trueState().head<3>().transpose() << ")";
+                summary.message = out.str();
+                sampleTrajectory();
+                break;
+            }
+            const double t = vehicle.time();
+            if (t + 1e-9 >= nextScan)
+            {
+                discovery_->observe(vehicle.trueState().head<3>());
+                noteCoverage();
+                nextScan += options_.sensorPeriod;
+            }
+            if (t + 1e-9 >= nextTrajectory)
+            {
+                sampleTrajectory();
+                nextTrajectory += options_.trajectoryPeriod;
+            }
+            if (t + 1e-9 >= nextCoverage)
+            {
+                sampleCoverage();
+                nextCoverage += options_.coveragePeriod;
+            }
+            const Eigen::VectorXd measured = vehicle.measuredState();
+            if (follower.finished(measured) || t > pathDeadline)
+            {
+                flying = false;
+                continue;
+            }
+            // In flight: once the path left is shorter than replanDistance, and at least half of the path is flown
+            // (short paths would otherwise be replanned as soon as they start).
+            if (!replannedInFlight && options_.replanDistance > 0.0 &&
+                follower.remainingLength() < std::min(options_.replanDistance, 0.5 * follower.pathLength()))
+            {
+                replannedInFlight = true;
+                plan(true);
+            }
         }
-        // In flight: once the path left is shorter than replanDistance, and at least half of the path is flown
-        // (short paths would otherwise be replanned as soon as they start).
-        if (!replannedInFlight && options_.replanDistance > 0.0 &&
-            follower.remainingLength() < std::min(options_.replanDistance, 0.5 * follower.pathLength()))
-        {
-            replannedInFlight = true;
-            plan(true);
-        }
+    }
+    catch (const std::exception &e)
+    {
+        // Nothing is lost: the log and the figures up to here are kept, as for a stop.
+        summary.outcome = MissionSummary::Outcome::Error;
+        std::ostringstream out;
+        out << std::fixed << std::setprecision(1);
+        if (activity == Activity::Planning)
+            out << "planning call " << log_.plans.size() + 1 << " threw";
+        else if (activity == Activity::Progress)
+            out << "the progress callback threw after planning call " << log_.plans.size();
+        else
+            out << "the simulation threw";
+        out << " at " << missionTime() << " s of mission time: " << e.what();
+        summary.message = out.str();
     }
 
     summary.coverageFinal = discovery_->coverage();

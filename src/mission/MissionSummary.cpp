@@ -14,6 +14,8 @@ const char *errt::toString(MissionSummary::Outcome outcome)
             return "stalled";
         case MissionSummary::Outcome::Stopped:
             return "stopped";
+        case MissionSummary::Outcome::Error:
+            return "error";
     }
     return "unknown";
 }

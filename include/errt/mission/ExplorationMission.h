@@ -30,8 +30,9 @@ namespace errt
      * - Planning takes no simulated time: the vehicle is frozen while the planner runs, and the call's time is
      *   charged to the mission clock (see MissionOptions::planningCharge).
      * - Ends Complete when the planner reports that no candidate goal exists anywhere, TimeLimit, Collision at the
-     *   first contact, Stalled, or Stopped when the caller asks for it (run()'s stop request). The planner never
-     *   makes the mission hang: every call is bounded by its iterations, and the loop by the time limit.
+     *   first contact, Stalled, Stopped when the caller asks for it (run()'s stop request), or Error when
+     *   something threw (what the mission has is kept). The planner never makes the mission hang: every call is
+     *   bounded by its iterations, and the loop by the time limit.
      *
      * Deterministic: the same world, options and seed give the same trajectory, log and summary (apart from the
      * measured wall-clock figures; with a fixed planningCharge every mission time is reproducible too).
@@ -64,7 +65,9 @@ namespace errt
         /**
          * @brief Run the mission to its end; @p progress (optional) is called after every planning call, and
          * @p stopRequested (optional) before every control step and planning call. A stop takes effect once the
-         * planning call under way (if any) has returned.
+         * planning call under way (if any) has returned. An exception (std::exception) from a planning call, the
+         * simulation or @p progress ends the mission as MissionSummary::Outcome::Error, with its message and when it
+         * came; the log and summary up to then are kept, as for a stop (run() does not rethrow it).
          */
         MissionSummary run(const Progress &progress = {}, const StopRequest &stopRequested = {});
 

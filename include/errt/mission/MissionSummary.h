@@ -22,6 +22,7 @@ namespace errt
             Collision,  ///< the vehicle touched the ground truth (a failure)
             Stalled,    ///< goals exist, but repeated plans reached none (or the start stayed invalid)
             Stopped,    ///< the caller asked the mission to stop (ExplorationMission::run's stop request)
+            Error,      ///< a planning call, the simulation or the progress callback threw (message: what and when)
         };
 
         Outcome outcome{Outcome::Stalled};  ///< see Outcome
@@ -54,6 +55,6 @@ namespace errt
         std::size_t collisions{0};  ///< contacts with the ground truth (0 unless Outcome::Collision)
     };
 
-    /** @brief "complete", "time_limit", "collision", "stalled" or "stopped". */
+    /** @brief "complete", "time_limit", "collision", "stalled", "stopped" or "error". */
     const char *toString(MissionSummary::Outcome outcome);
 }  // namespace errt

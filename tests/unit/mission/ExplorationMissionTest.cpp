@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace
 {
@@ -224,6 +225,47 @@ TEST(ExplorationMission, AStopRequestEndsTheMissionWithWhatItHasSoFar)
     EXPECT_GT(none.coverageFinal, 0.0);  // what the start sees
     EXPECT_EQ(at.log().coverage.size(), 1u);
     EXPECT_EQ(at.log().trajectory.size(), 1u);
+}
+
+TEST(ExplorationMission, AnExceptionEndsTheMissionAsAnErrorWithWhatItHasSoFar)
+{
+    errt::ExplorationMission full(twoRooms(), fastOptions());
+    const errt::MissionSummary whole = full.run();
+    ASSERT_EQ(whole.outcome, errt::MissionSummary::Outcome::Complete);
+    ASSERT_GT(full.log().plans.size(), 3u);
+
+    // The progress callback throws after the third plan: run() returns, the mission up to there is kept.
+    errt::ExplorationMission mission(twoRooms(), fastOptions());
+    errt::MissionSummary s;
+    ASSERT_NO_THROW(s = mission.run([](const errt::MissionLog &log, const errt::MissionSummary &) {
+        if (log.plans.size() == 3)
+            throw std::runtime_error("disk full");
+    }));
+    EXPECT_EQ(s.outcome, errt::MissionSummary::Outcome::Error);
+    EXPECT_STREQ(errt::toString(s.outcome), "error");
+    EXPECT_NE(s.message.find("the progress callback threw after planning call 3 at "), std::string::npos) << s.message;
+    EXPECT_NE(s.message.find("disk full"), std::string::npos) << s.message;
+    ASSERT_EQ(mission.log().plans.size(), 3u);
+    EXPECT_EQ(s.planningCalls, 3u);
+    EXPECT_LT(s.coverageFinal, whole.coverageFinal);
+    EXPECT_GT(s.coverageFinal, 0.0);
+    EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
+    EXPECT_GT(s.planningTimeMax, 0.0);  // the figures are those of a finished mission
+    EXPECT_LE(s.planningTimeP50, s.planningTimeMax);
+    const auto &a = mission.log().trajectory, &b = full.log().trajectory;
+    ASSERT_GE(a.size(), 1u);
+    ASSERT_LE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        ASSERT_EQ(a[i].position, b[i].position) << "trajectory sample " << i;
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_EQ(mission.log().plans[i].time, full.log().plans[i].time);
+    EXPECT_EQ(mission.log().coverage.back().time, s.missionTime);
+    EXPECT_EQ(mission.discovery().knownCount(), s.knownVoxels);
+
+    // The next run starts afresh and ends as the whole mission does.
+    const errt::MissionSummary again = mission.run();
+    EXPECT_EQ(again.outcome, errt::MissionSummary::Outcome::Complete);
+    EXPECT_EQ(mission.log().plans.size(), full.log().plans.size());
 }
 
 TEST(ExplorationMission, TheDiscoveryIsThereBeforeTheFirstRun)
