@@ -219,6 +219,66 @@ TEST(ExplorationObjective, ERRTSelectsByTheObjectiveAsTheEvaluatorDoesAndReports
     EXPECT_EQ(capture.text().find("rank the candidates"), std::string::npos) << capture.text();
 }
 
+TEST(ExplorationObjective, ERRTNeverSelectsAPathThatDoesNotLeaveTheStart)
+{
+    // ERRT's own evaluation (no evaluator), from a start that sees unknown space (the first generated goal, as after
+    // reaching it), with one goal centred on that start besides the others. That goal's improved path does not leave
+    // the start (no length, about no actuation, total -K_nu nu): without the exclusion it wins here (goal 19, cost
+    // -0.1, length 0). It is excluded as ExplorationEvaluator excludes it (no_motion); the choice is among the paths
+    // that move.
+    const Cave cave(1);
+    CaveSetup setup(cave, 20);
+    errt::GoalGenerator::Options g;
+    g.goalCount = 20;
+    const std::vector<Eigen::Vector3d> goals = errt::GoalGenerator(setup.visibility, g).generate(cave.start, 3).goals;
+    ASSERT_GE(goals.size(), 10u);
+    const Eigen::Vector3d start = goals.front();
+    ASSERT_GT(setup.gain->gain(std::vector<Eigen::Vector3d>{start}), 0u);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(start);
+    // A small K_nu: the paths that move see more than the start does, but not enough to pay for their length.
+    const double kNu = 0.05;
+    auto objective = std::make_shared<errt::ExplorationObjective>(setup.si, setup.gain, setup.solver, x0, 1.0, kNu);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(setup.si);
+    ob::ScopedState<ob::RealVectorStateSpace> s(setup.si);
+    const auto set = [&s](const Eigen::Vector3d &p) {
+        for (unsigned int i = 0; i < 3; ++i)
+            s[i] = p[i];
+        return s.get();
+    };
+    pdef->addStartState(set(start));
+    auto region = std::make_shared<errt::MultiGoalRegion>(setup.si);
+    for (std::size_t k = 1; k < goals.size(); ++k)
+        region->addGoal(set(goals[k]), 0.5);
+    const std::size_t atStart = region->getGoalCount();
+    region->addGoal(set(start), 0.5);
+    pdef->setGoal(region);
+    pdef->setOptimizationObjective(objective);
+    errt::SeededRealVectorSampler::seedSpace(setup.si->getStateSpace(), 21);
+    const auto planner = setup.planner(pdef);
+    planner->setLocalSeed(21);
+    ASSERT_EQ(planner->ob::Planner::solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &candidates = planner->getCandidates();
+    ASSERT_EQ(candidates.size(), atStart + 1u);
+    const errt::Candidate &stay = candidates[atStart];
+    ASSERT_TRUE(stay.reached);
+    ASSERT_TRUE(stay.path);
+    EXPECT_FALSE(errt::Candidate::moves(*stay.path));
+    EXPECT_TRUE(std::isnan(stay.cost));
+    const int selected = planner->getSelected();
+    ASSERT_GE(selected, 0);
+    EXPECT_NE(selected, static_cast<int>(atStart));
+    EXPECT_TRUE(errt::Candidate::moves(*candidates[static_cast<std::size_t>(selected)].path));
+
+    // ExplorationEvaluator (the twin rule) on the same candidates: the same choice, and no_motion for that one.
+    errt::ExplorationEvaluator::Options o;
+    o.gainWeight = kNu;
+    errt::ExplorationEvaluator evaluator(setup.gain, setup.solver, x0, o);
+    std::vector<errt::Candidate> again = candidates;
+    evaluator.evaluate(again);
+    EXPECT_EQ(evaluator.getSelected(), selected);
+    EXPECT_EQ(evaluator.getEvaluations()[atStart].state, errt::ExplorationEvaluator::State::NoMotion);
+}
+
 TEST(ExplorationObjective, TightBudgetStopsTheNmpcStageBetweenCandidates)
 {
     const Cave cave(1);
