@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -79,6 +80,8 @@ namespace
         {
             if (low == -std::numeric_limits<double>::max())
                 return "a finite number";
+            if (low == std::numeric_limits<double>::denorm_min())
+                return std::string(zeroToo ? "0 (automatic) or " : "") + "a finite number > 0";
             return std::string(zeroToo ? "0 (automatic) or " : "") + "in [" + errt::detail::parameterText(low) + ", " +
                    errt::detail::parameterText(high) + "]";
         }
@@ -92,8 +95,9 @@ namespace
     {
         using Kind = InheritedRange::Kind;
         constexpr double kWholeMax = 4294967295.0;
-        if (name == "range")  // 0: RRT*'s automatic range; else ExplorationParameters' interval
-            return {Kind::Real, 0.01, 1000.0, true, "0.:0.01:1000."};
+        if (name == "range")  // 0: RRT*'s automatic range (0.2 of the space's extent, whatever its size)
+            return {Kind::Real, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), true,
+                    "0.:0.01:1000."};
         if (name == "goal_bias")
             return {Kind::Real, 0.0, 1.0, false, "0.:.05:1."};
         if (name == "prune_threshold")
@@ -227,8 +231,9 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed
     declareExplorationParam<double>("interpolation_spacing", &P::interpolationSpacing, "0.01:0.01:100.");
     declareExplorationParam<double>("robot_radius", &P::robotRadius, "0.01:0.01:10.");
     declareExplorationParam<double>("goal_radius", &P::goalRadius, "0.01:0.01:100.");
-    // Through params(), `seed` also seeds the planner's own random choices (setLocalSeed), as a user of a planner
-    // parameter named seed expects; setExplorationParameters() leaves that to its caller (ExplorationProblem).
+    // `seed` is the planner's own seed (setLocalSeed): set through params() or setExplorationParameters() it seeds
+    // the planner's random choices, as a user of a planner parameter named seed expects, and it reports the seed in
+    // use (before any is set, the one drawn from OMPL's process-wide sequence).
     declareExplorationParam<std::uint64_t>("seed", &P::seed, "1:1:4294967295", [this](std::uint64_t value) {
         setLocalSeed(static_cast<std::uint_fast32_t>(value));
     });
@@ -237,6 +242,8 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed
     declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");
     declareExplorationParam<double>("min_goal_distance", &P::minGoalDistance, "0.:0.1:1000.");
     // These replace RRT*'s properties of the same names: they read atomics only.
+    if (localSeed_ > 0)
+        exploration_.seed = localSeed_;
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(progressIterations_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostProgress_.load()); });
     addPlannerProgressProperty("goals reached INTEGER", [this] { return std::to_string(goalsReached_.load()); });
@@ -269,6 +276,7 @@ void errt::ERRT::setExplorationParameters(const ExplorationParameters &parameter
 {
     updateExploration([&](ExplorationParameters &p) { p = parameters; });
     setRange(parameters.range);
+    setLocalSeed(static_cast<std::uint_fast32_t>(parameters.seed));
 }
 
 errt::ExplorationParameters errt::ERRT::getExplorationParameters() const
@@ -412,6 +420,8 @@ void errt::ERRT::warnIfWeightsDiffer() const
 void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
 {
     localSeed_ = seed;
+    if (seed > 0)  // the `seed` parameter's interval starts at 1
+        exploration_.seed = seed;
     rng_.setLocalSeed(seed);
     SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed);
 }
@@ -449,6 +459,41 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
         outcome_ = Outcome::NoGoals;
         times_.total = secondsSince(start);
         return ob::PlannerStatus::INVALID_GOAL;
+    }
+
+    // RRT*'s C++ setters take any value; params() refuses these, and so does solve().
+    const double range = getRange(), goalBias = getGoalBias();
+    if (!std::isfinite(range) || range < 0.0 || !(goalBias >= 0.0 && goalBias <= 1.0))
+    {
+        OMPL_ERROR(
+            "%s: range %g and goal bias %g: the range must be 0 (automatic) or a finite number > 0, the goal "
+            "bias in [0, 1]",
+            getName().c_str(), range, goalBias);
+        times_.total = secondsSince(start);
+        return ob::PlannerStatus::ABORT;
+    }
+    if (multi)
+    {
+        // RRT*'s focusing options keep the tree to what can improve its best solution, the path to the nearest goal:
+        // the paths to the other goals are then not grown (and informed sampling draws maxSampleCount() goal states
+        // and builds one ellipsoid per state: thousands of them).
+        std::string focusing;
+        const std::pair<bool, const char *> options[] = {{getInformedSampling(), "informed_sampling"},
+                                                         {getSampleRejection(), "sample_rejection"},
+                                                         {getNewStateRejection(), "new_state_rejection"},
+                                                         {getTreePruning(), "tree_pruning"}};
+        for (const auto &option : options)
+            if (option.first)
+                focusing += (focusing.empty() ? "" : ", ") + std::string(option.second);
+        if (!focusing.empty())
+        {
+            OMPL_ERROR(
+                "%s: %s cannot be used with a MultiGoalRegion: it would focus the tree on the nearest goal and "
+                "stop growing it toward the others; turn it off",
+                getName().c_str(), focusing.c_str());
+            times_.total = secondsSince(start);
+            return ob::PlannerStatus::ABORT;
+        }
     }
 
     warnIfWeightsDiffer();

@@ -17,6 +17,16 @@ namespace
         return out.str();
     }
 
+    /** Empty when @p value is finite and > 0. */
+    std::string positiveFinite(const char *name, double value, const char *unit)
+    {
+        if (std::isfinite(value) && value > 0.0)
+            return {};
+        std::ostringstream out;
+        out << "parameter '" << name << "' is " << value << "; it must be a finite number > 0" << unit;
+        return out.str();
+    }
+
     std::string vectorInRange(const char *name, const Eigen::Vector3d &v, double lo, double hi)
     {
         for (int i = 0; i < 3; ++i)
@@ -54,7 +64,7 @@ std::string errt::ExplorationParameters::validate() const
         inRange("g_res", gRes, 0.0, 10.0, " m (0 = the octree's resolution)"),
         countInRange<unsigned int>("n_p", nP, 1, 1000),
         inRange("robot_radius", robotRadius, 0.01, 10.0, " m"),
-        inRange("range", range, 0.01, 1000.0, " m"),
+        positiveFinite("range", range, " [m]"),
         inRange("goal_radius", goalRadius, 0.01, 100.0, " m"),
         inRange("interpolation_spacing", interpolationSpacing, 0.01, 100.0, " m"),
         countInRange<std::uint64_t>("seed", seed, 1, 0xffffffffULL),

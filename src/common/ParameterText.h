@@ -12,7 +12,8 @@ namespace errt::detail
 {
     /**
      * @brief The value of parameter @p name written as @p text, surrounding blanks allowed: a switch as 0, 1, true
-     * or false; a whole number in decimal digits; a real number in C notation; numbers may carry one leading '+'
+     * or false (or t, f; letters in any case); a whole number in decimal digits; a real number in C notation; numbers
+     * may carry one leading '+'
      * ("nan" and "inf" are read: the planner's own check rejects them with its message).
      * @throws std::invalid_argument naming the parameter for anything else, so that OMPL's setParam() returns false
      * and warns. (OMPL's own conversion reads "1e9" and "1.5" as the whole number 1, wraps "4294967297" to 1, takes
@@ -26,11 +27,16 @@ namespace errt::detail
         const std::string t = first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
         if constexpr (std::is_same_v<T, bool>)
         {
-            if (t == "1" || t == "true")
+            // In any case, as OMPL's own conversion reads false (Python's str(False) is "False").
+            std::string lower = t;
+            for (char &c : lower)
+                c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+            if (lower == "1" || lower == "true" || lower == "t")
                 return true;
-            if (t == "0" || t == "false")
+            if (lower == "0" || lower == "false" || lower == "f")
                 return false;
-            throw std::invalid_argument("parameter '" + name + "': '" + text + "' is not 0, 1, true or false");
+            throw std::invalid_argument("parameter '" + name + "': '" + text +
+                                        "' is not 0, 1, true or false (t, f, in any case)");
         }
         else
         {

@@ -128,7 +128,9 @@ TEST(ERRTParameters, DeclaredRangesAreExactlyTheAcceptedIntervals)
         const std::string before = planner.params()[name].getValue();
         EXPECT_TRUE(planner.params().setParam(name, format(lo))) << name << " = " << lo;
         EXPECT_TRUE(planner.params().setParam(name, format(hi))) << name << " = " << hi;
-        EXPECT_FALSE(planner.params().setParam(name, format(hi + step))) << name << " = " << hi + step;
+        // range has no upper bound (any finite positive value, as RRT*'s automatic one may be): its suggestion is
+        // the span of usual maps.
+        EXPECT_EQ(planner.params().setParam(name, format(hi + step)), name == "range") << name << " = " << hi + step;
         EXPECT_FALSE(planner.params().setParam(name, format(lo - step))) << name << " = " << lo - step;
         EXPECT_TRUE(planner.params().setParam(name, before)) << name;
         EXPECT_EQ(planner.params()[name].getValue(), before) << name;
@@ -150,7 +152,7 @@ TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
         {"use_k_nearest", {"off", "on", "2", "-1", "nan", "abc", ""}},
         {"delay_collision_checking", {"off", "2", ""}},
         {"goal_bias", {"nan", "inf", "-0.1", "1.5", "abc", "0.5x", "1e400"}},
-        {"range", {"nan", "-1", "1000.5", "0.005", "abc"}},
+        {"range", {"nan", "-1", "inf", "-0.005", "abc"}},
         {"rewire_factor", {"0.5", "nan", "101"}},
         {"prune_threshold", {"-3", "nan", "1.01"}},
         {"number_sampling_attempts", {"-1", "0", "1.5", "4294967296", "abc"}},
@@ -169,10 +171,11 @@ TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
     }
     EXPECT_NE(capture.text().find("ERRT: parameter 'goal_bias' is 1.5; it must be in [0, 1]"), std::string::npos)
         << capture.text();
-    EXPECT_NE(capture.text().find("parameter 'range' is 0.005; it must be 0 (automatic) or in [0.01, 1000]"),
+    EXPECT_NE(capture.text().find("parameter 'range' is -1; it must be 0 (automatic) or a finite number > 0"),
               std::string::npos)
         << capture.text();
-    EXPECT_NE(capture.text().find("parameter 'use_k_nearest': 'off' is not 0, 1, true or false"), std::string::npos)
+    EXPECT_NE(capture.text().find("parameter 'use_k_nearest': 'off' is not 0, 1, true or false (t, f, in any case)"),
+              std::string::npos)
         << capture.text();
 
     // Good values reach RRT*.
@@ -183,6 +186,20 @@ TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
     EXPECT_EQ(planner.params()["use_k_nearest"].getValue(), "0");
     EXPECT_TRUE(planner.params().setParam("range", "2.5"));
     EXPECT_EQ(planner.getRange(), 2.5);
+    // Any positive range, as RRT*'s automatic one may be (0.2 of a 10 km space's diagonal, or of a 1 cm one).
+    for (const char *range : {"2828.4271247461902", "0.005", "1e9"})
+    {
+        EXPECT_TRUE(planner.params().setParam("range", range)) << range;
+        EXPECT_EQ(planner.getRange(), std::stod(range));
+    }
+    ASSERT_TRUE(planner.params().setParam("range", "2.5"));
+    // Switches in the spellings OMPL reads (Python's str() of a bool included).
+    for (const auto &[text, value] : std::map<std::string, bool>{
+             {"False", false}, {"TRUE", true}, {"f", false}, {"T", true}, {" 0 ", false}, {"true", true}})
+    {
+        EXPECT_TRUE(planner.params().setParam("use_k_nearest", text)) << text;
+        EXPECT_EQ(planner.getKNearest(), value) << text;
+    }
     EXPECT_EQ(planner.getExplorationParameters().range, 2.5);
     EXPECT_TRUE(planner.params().setParam("range", "0"));  // RRT*'s automatic range
     EXPECT_EQ(planner.getRange(), 0.0);
@@ -291,4 +308,26 @@ TEST(ERRTParameters, SeedSetThroughParamsSeedsThePlannersOwnRandomChoices)
     EXPECT_EQ(planner.localSeed(), 7u);
     EXPECT_FALSE(planner.params().setParam("seed", "0"));
     EXPECT_EQ(planner.localSeed(), 7u);  // a rejected value changes nothing
+}
+
+TEST(ERRTParameters, TheSeedParameterIsThePlannersOwnSeed)
+{
+    // It reported 1 while the planner drew from a seed of OMPL's sequence, and a copy of the parameters into another
+    // planner then seeded that one differently.
+    errt::ERRT planner(space3());
+    const std::string drawn = planner.params()["seed"].getValue();
+    EXPECT_EQ(planner.getExplorationParameters().seed, std::stoull(drawn));
+    planner.setLocalSeed(42);
+    EXPECT_EQ(planner.params()["seed"].getValue(), "42");
+    EXPECT_EQ(planner.getExplorationParameters().seed, 42u);
+
+    // setExplorationParameters() seeds the planner as params() does: a copy of one planner's parameters has its seed.
+    errt::ERRT copy(space3());
+    copy.setExplorationParameters(planner.getExplorationParameters());
+    EXPECT_EQ(copy.params()["seed"].getValue(), "42");
+    std::map<std::string, std::string> values;
+    planner.params().getParams(values);
+    errt::ERRT viaParams(space3());
+    EXPECT_TRUE(viaParams.params().setParams(values));
+    EXPECT_EQ(viaParams.params()["seed"].getValue(), "42");
 }

@@ -1,5 +1,6 @@
 // ERRT with a MultiGoalRegion on hand-built octree maps.
 
+#include "OmplLogCapture.h"
 #include "TestMaps.h"
 
 #include <errt/Exception.h>
@@ -28,6 +29,8 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace ob = ompl::base;
@@ -579,4 +582,58 @@ TEST(ERRTMultiGoal, TightTimeBudgetEndsTheCall)
     EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_GE(planner->getSelected(), 0);
     EXPECT_TRUE(planner->getCandidates()[static_cast<std::size_t>(planner->getSelected())].path);
+}
+
+TEST(ERRTMultiGoal, RRTstarsFocusingOptionsAreRefusedWithManyGoals)
+{
+    // Each keeps the tree to what can improve the path to the nearest goal, so the paths to the others are not grown
+    // (informed sampling also drew maxSampleCount() goal states, one ellipsoid each: 112 iterations in 60 s where
+    // 3000 took 0.4 s). With a MultiGoalRegion, solve() refuses them by name; with one goal they work as in RRT*.
+    const std::vector<std::pair<const char *, void (og::RRTstar::*)(bool)>> options{
+        {"informed_sampling", &og::RRTstar::setInformedSampling},
+        {"sample_rejection", &og::RRTstar::setSampleRejection},
+        {"new_state_rejection", &og::RRTstar::setNewStateRejection},
+        {"tree_pruning", &og::RRTstar::setTreePruning}};
+    for (const auto &[name, set] : options)
+    {
+        Map map;
+        map.addDefaultGoals();
+        auto planner = makePlanner(map, 300);
+        ((*planner).*set)(true);
+        errt::test::OmplLogCapture capture;
+        EXPECT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::ABORT) << name;
+        EXPECT_NE(capture.text().find(std::string(name) + " cannot be used with a MultiGoalRegion"), std::string::npos)
+            << capture.text();
+        EXPECT_FALSE(map.pdef->hasSolution()) << name;
+        ((*planner).*set)(false);
+        planner->clear();
+        EXPECT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << name;
+
+        // One goal: RRT*'s behaviour.
+        Map single;
+        single.pdef->setGoalState(single.point(14, 14, 1.5), kGoalRadius);
+        auto plain = makePlanner(single, 300);
+        ((*plain).*set)(true);
+        EXPECT_EQ(plain->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << name;
+    }
+}
+
+TEST(ERRTMultiGoal, BadValuesFromRRTstarsSettersAreRefusedBySolve)
+{
+    // RRT*'s C++ setters take anything; params() refuses these values, and solve() does too.
+    for (const auto &[range, goalBias] : std::vector<std::pair<double, double>>{
+             {-3.0, 0.05}, {std::nan(""), 0.05}, {1.0, 7.0}, {1.0, -0.1}, {1.0, std::nan("")}})
+    {
+        Map map;
+        map.addDefaultGoals();
+        auto planner = makePlanner(map, 300);
+        planner->setRange(range);
+        planner->setGoalBias(goalBias);
+        errt::test::OmplLogCapture capture;
+        EXPECT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::ABORT) << range << " " << goalBias;
+        EXPECT_NE(
+            capture.text().find("the range must be 0 (automatic) or a finite number > 0, the goal bias in [0, 1]"),
+            std::string::npos)
+            << capture.text();
+    }
 }

@@ -33,17 +33,17 @@ namespace errt
      * `goal_radius`, `interpolation_spacing`, `seed`, `pruning`, `local_box`, `local_box_half_extent`,
      * `min_goal_distance`) with its validation interval as range suggestion. RRT*'s own parameters (`range`,
      * `goal_bias`, `rewire_factor`, `use_k_nearest`, ...) are read as strictly, with their accepted intervals as
-     * range suggestions (`range`: 0, RRT*'s automatic range, or [0.01, 1000]; docs/planner.md). The tree
+     * range suggestions (`range`: 0, RRT*'s automatic range, or any finite number > 0; docs/planner.md). The tree
      * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
      * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
      * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
      * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Three of them act on
-     * the planner itself as well: `seed` set through params() also seeds the planner's own random choices
-     * (setLocalSeed()), `pruning` switches the lower-bound pruning of the objective-driven evaluation, and when the
-     * problem's objective is an errt::ExplorationObjective whose weights differ from `K_d`, `K_nu`, `K_a`, solve()
-     * warns (the objective's weights rank the candidates). Setting a value outside its interval through params() fails
-     * (setParam() returns false, a warning names the parameter and its bound, the value is unchanged); the C++ setters
-     * throw errt::Exception.
+     * the planner itself as well: `seed` is the planner's own seed (setLocalSeed(); set through params() or
+     * setExplorationParameters() it seeds the planner, and it reports the seed in use), `pruning` switches the
+     * lower-bound pruning of the objective-driven evaluation, and when the problem's objective is an
+     * errt::ExplorationObjective whose weights differ from `K_d`, `K_nu`, `K_a`, solve() warns (the objective's weights
+     * rank the candidates). Setting a value outside its interval through params() fails (setParam() returns false, a
+     * warning names the parameter and its bound, the value is unchanged); the C++ setters throw errt::Exception.
      *
      * Termination: the condition given to solve() bounds the tree (with `iter`) and is checked again between the
      * candidates of the later stages (improvement runs in order of tree cost): once it has fired, the reached
@@ -113,7 +113,14 @@ namespace errt
 
         using ompl::base::Planner::solve;
 
-        /** @brief Grow the tree for at most `iterations` iterations or until @p ptc, then extract and select. */
+        /**
+         * @brief Grow the tree for at most `iterations` iterations or until @p ptc, then extract and select. Unlike
+         * RRT*, it stops at the iteration budget even with time left (the paper's `iter`; set it high for an anytime
+         * planner). Returns ABORT, with an error naming it, for a range or goal bias that RRT*'s C++ setters took
+         * but params() refuses, and, with a MultiGoalRegion, for RRT*'s `informed_sampling`, `sample_rejection`,
+         * `new_state_rejection` and `tree_pruning` (each keeps the tree to what can improve the path to the nearest
+         * goal, so the other goals would not be reached).
+         */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
 
         /**
@@ -141,11 +148,15 @@ namespace errt
         double getInterpolationSpacing() const { return exploration_.interpolationSpacing; }
 
         /**
-         * @brief Set every parameter at once (also RRT*'s `range` from @p parameters.range).
+         * @brief Set every parameter at once (also RRT*'s `range` from @p parameters.range, and the planner's own
+         * seed from @p parameters.seed, as setLocalSeed()).
          * @throws errt::Exception naming the first bad parameter (ExplorationParameters::validate()).
          */
         void setExplorationParameters(const ExplorationParameters &parameters);
-        /** @brief Every parameter; `range` is RRT*'s current one when set (> 0). */
+        /**
+         * @brief Every parameter; `range` is RRT*'s current one when set (> 0: after setRange() or setup(); before,
+         * while RRT*'s range is automatic, the struct's), `seed` the planner's own.
+         */
         ExplorationParameters getExplorationParameters() const;
 
         /**
