@@ -286,12 +286,22 @@ errt::World errt::World::pooled(double resolution) const
                 const Eigen::Vector3i v(x, y, z);
                 const Eigen::Vector3d boxLo = lo + v.cast<double>() * resolution;
                 const Eigen::Vector3d boxHi = boxLo + Eigen::Vector3d::Constant(resolution);
-                // Fine voxels overlapping the open box (boxLo, boxHi).
-                const Eigen::Vector3i a =
-                    ((boxLo - fine.origin()).array() / r0 + eps / r0).floor().cast<int>().matrix();
-                const Eigen::Vector3i b =
-                    ((boxHi - fine.origin()).array() / r0 - eps / r0).ceil().cast<int>().matrix() -
-                    Eigen::Vector3i::Ones();
+                // Fine voxels overlapping the open box (boxLo, boxHi). The indices are clipped to one beyond the
+                // grid before the cast to int (a huge resolution overflowed it): every index outside is Unknown.
+                const Eigen::Array3d below = Eigen::Array3d::Constant(-1.0),
+                                     beyond = fine.dims().cast<double>().array();
+                const Eigen::Vector3i a = ((boxLo - fine.origin()).array() / r0 + eps / r0)
+                                              .floor()
+                                              .max(below)
+                                              .min(beyond)
+                                              .cast<int>()
+                                              .matrix();
+                const Eigen::Vector3i b = ((boxHi - fine.origin()).array() / r0 - eps / r0 - 1.0)
+                                              .ceil()
+                                              .max(below)
+                                              .min(beyond)
+                                              .cast<int>()
+                                              .matrix();
                 bool occupied = false;
                 for (int k = a.z(); k <= b.z() && !occupied; ++k)
                     for (int j = a.y(); j <= b.y() && !occupied; ++j)

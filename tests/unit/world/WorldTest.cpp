@@ -296,4 +296,18 @@ TEST(WorldPooled, CoarseVoxelIsOccupiedWhenAnyFineVoxelIs)
     {
         EXPECT_NE(std::string(e.what()).find("more than the 67108864 a world may have"), std::string::npos) << e.what();
     }
+    // Coarser than the world: one voxel, which overlaps the space beyond the grid (unknown), so not free. From
+    // about 2.2e9 m on, the fine indices overflowed int (undefined behaviour) and the voxel stayed free.
+    for (const double huge : {10.0, 1e10, 1e20, 1e300})
+    {
+        try
+        {
+            fine.pooled(huge);
+            ADD_FAILURE() << "pooled to " << huge << " m: the start's voxel was taken as free";
+        }
+        catch (const errt::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("lies in an occupied voxel"), std::string::npos) << e.what();
+        }
+    }
 }
