@@ -106,7 +106,11 @@ errt::ExplorationMission::ExplorationMission(const World &world, const MissionOp
         throw Exception(error);
     start_ = options_.start ? *options_.start : *world_.start();
     const auto &p = options_.planner;
-    const auto discoverySensor = std::make_shared<const LidarModel>(p.rS + options_.discoveryMargin, p.thetaS, p.lS);
+    // No ray goes further than the world's diagonal: a longer range sees nothing more, and only cost time (a
+    // discovery_margin of 1000 m on a 16 m world ran for minutes).
+    const double diagonal = (world_.bounds().max - world_.bounds().min).norm();
+    const auto discoverySensor =
+        std::make_shared<const LidarModel>(std::min(p.rS + options_.discoveryMargin, diagonal), p.thetaS, p.lS);
     discoverable_ = std::make_shared<const DiscoverableSpace>(world_, *discoverySensor, start_, p.robotRadius);
     discovery_ = std::make_unique<DiscoverySimulator>(world_, discoverySensor, discoverable_);
 }

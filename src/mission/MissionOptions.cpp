@@ -50,8 +50,9 @@ std::string errt::MissionOptions::validate() const
         return bad("max_in_flight_lateral_speed", maxInFlightLateralSpeed, "finite and > 0");
     // Longer holds of one input make the path follower unstable (control_period 3 s ended in a collision 18 m
     // below the world).
-    if (!(isFiniteValue(controlPeriod) && controlPeriod > 0.0 && controlPeriod <= 0.2))
-        return bad("control_period", controlPeriod, "in (0, 0.2] s");
+    // Shorter ones only multiply the steps (1e-9 s made a mission of 1e12 steps).
+    if (!(isFiniteValue(controlPeriod) && controlPeriod >= 1e-3 && controlPeriod <= 0.2))
+        return bad("control_period", controlPeriod, "in [0.001, 0.2] s");
     if (!(isFiniteValue(sensorPeriod) && sensorPeriod > 0.0))
         return bad("sensor_period", sensorPeriod, "finite and > 0");
     if (!(isFiniteValue(trajectoryPeriod) && trajectoryPeriod > 0.0))

@@ -166,8 +166,12 @@ elseif(CASE STREQUAL "mission_inputs")
   run(".*'max_in_flight_turn' is 200 degrees; it must be in \\[0, 180\\] degrees" explore --world "${WORLD}"
       --tuning "${WORK}/turn.yaml" --out "${WORK}/turn")
   file(WRITE "${WORK}/period.yaml" "mission:\n  control_period: 3\n")
-  run(".*'control_period' is 3; it must be in \\(0, 0.2\\] s" explore --world "${WORLD}"
+  run(".*'control_period' is 3; it must be in \\[0.001, 0.2\\] s" explore --world "${WORLD}"
       --tuning "${WORK}/period.yaml" --out "${WORK}/period")
+  # Too short a period only multiplies the steps (1e-9 s ran for ever).
+  file(WRITE "${WORK}/tiny_period.yaml" "mission:\n  control_period: 1e-9\n")
+  run(".*'control_period' is 1e-09; it must be in \\[0.001, 0.2\\] s" explore --world "${WORLD}"
+      --tuning "${WORK}/tiny_period.yaml" --out "${WORK}/tiny_period")
   file(WRITE "${WORK}/step.yaml" "mission:\n  integration_step: 1e-300\n")
   run(".*integrationStep.*must be finite and in \\[1e-4, 0.1\\]" explore --world "${WORLD}"
       --tuning "${WORK}/step.yaml" --out "${WORK}/step")

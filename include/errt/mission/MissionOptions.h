@@ -25,7 +25,7 @@ namespace errt
         ExplorationProblem::Parameters planner{defaultPlanner()};
         /** @brief Where the mission starts; empty = the world's own start (World::start()). */
         std::optional<Eigen::Vector3d> start;
-        /** @brief Discovery range = r_s + this margin [m] (the paper: 1 m; >= 0). */
+        /** @brief Discovery range = r_s + this margin [m] (the paper: 1 m; >= 0), at most the world's diagonal. */
         double discoveryMargin{1.0};
         /** @brief Radius of the area known around the start before the first scan [m] (>= 0). */
         double initialKnownRadius{1.5};
@@ -45,7 +45,10 @@ namespace errt
          * velocity out, and the vehicle drifts off the new path meanwhile (about 0.3 s of it at the default gains).
          */
         double maxInFlightLateralSpeed{0.8};
-        /** @brief Controller period [s] (in (0, 0.2]; longer holds make the path follower unstable). */
+        /**
+         * @brief Controller period [s] (in [0.001, 0.2]; longer holds make the path follower unstable, shorter ones
+         * only multiply the steps).
+         */
         double controlPeriod{0.05};
         /** @brief Sensor scan period [s] (> 0). */
         double sensorPeriod{0.2};
