@@ -17,6 +17,7 @@
 #include "OutputFiles.h"
 #include "StopSignal.h"
 #include "WorldSource.h"
+#include "YamlFields.h"
 #include "common/OrderStatistics.h"
 
 #include <errt/Exception.h>
@@ -147,6 +148,7 @@ namespace
 
     CsvTable readCsv(const fs::path &path)
     {
+        errt::cli::rejectFolder(path.string());
         std::ifstream in(path);
         if (!in)
             throw CliError("cannot read " + path.string());
@@ -757,7 +759,14 @@ namespace
         for (const auto &tuning : sweep.tunings)
         {
             errt::MissionOptions o;
-            errt::cli::loadMissionTuning(tuning, o);
+            try
+            {
+                errt::cli::loadMissionTuning(tuning, o);
+            }
+            catch (const CliError &e)
+            {
+                throw CliError(std::string("--tunings: ") + e.what());
+            }
             // A sweep's planners are its --planners; a tuning that names another would be silently overridden.
             require(o.planner.planner == errt::MissionOptions().planner.planner,
                     "--tunings " + tuning + ": sets planner '" + errt::toString(o.planner.planner) +
@@ -978,6 +987,7 @@ namespace
         {
             const fs::path root(dir);
             const fs::path benchPath = root / "bench.json";
+            errt::cli::rejectFolder(benchPath.string());
             std::ifstream in(benchPath);
             require(static_cast<bool>(in),
                     "cannot read " + benchPath.string() + " (is " + dir + " an `errt bench exploration` folder?)");

@@ -20,6 +20,7 @@
 #include "DataDirectories.h"
 #include "IntegerOption.h"
 #include "PlannerOptions.h"
+#include "YamlFields.h"
 #include "common/OrderStatistics.h"
 #include "world/OcTreeFile.h"
 
@@ -150,9 +151,14 @@ namespace
         YAML::Node root;
         try
         {
+            errt::cli::rejectFolder(file);
             root = YAML::LoadFile(file);
         }
-        catch (const YAML::Exception &e)
+        catch (const errt::cli::CliError &e)
+        {
+            throw errt::cli::CliError(std::string("--index: ") + e.what());
+        }
+        catch (const std::exception &e)  // YAML errors, and read errors (e.g. a device)
         {
             throw errt::cli::CliError("--index: cannot read '" + file + "': " + e.what());
         }

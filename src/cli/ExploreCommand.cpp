@@ -104,7 +104,14 @@ namespace
                            "--world " + args.world + " has no start of its own: give one with --start X Y Z");
 
         errt::MissionOptions options;
-        errt::cli::loadMissionTuning(args.tuning, options);
+        try
+        {
+            errt::cli::loadMissionTuning(args.tuning, options);
+        }
+        catch (const errt::cli::CliError &e)
+        {
+            throw errt::cli::CliError(std::string("--tuning: ") + e.what());
+        }
         // The flags win over the tuning file; what the file sets and no flag overrides is kept.
         if (given(args.plannerOption))
             errt::cli::require(errt::plannerFromString(args.planner, options.planner.planner) &&

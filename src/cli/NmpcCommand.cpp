@@ -107,7 +107,14 @@ namespace
     {
         errt::cli::NmpcConfig config;
         if (!args.config.empty())
-            config = errt::cli::loadNmpcConfig(args.config);
+            try
+            {
+                config = errt::cli::loadNmpcConfig(args.config);
+            }
+            catch (const errt::cli::CliError &e)
+            {
+                throw errt::cli::CliError(std::string("--config: ") + e.what());
+            }
         const std::vector<Eigen::Vector3d> path = readPath(args.path);
 
         try

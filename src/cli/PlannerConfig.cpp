@@ -132,6 +132,7 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
         else
         {
             source = nameOrFile;
+            rejectFolder(nameOrFile);
             node = YAML::LoadFile(nameOrFile);
         }
     }
@@ -142,6 +143,14 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
     catch (const YAML::Exception &e)
     {
         throw CliError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    }
+    catch (const CliError &)
+    {
+        throw;
+    }
+    catch (const std::exception &e)  // a read error (e.g. a device)
+    {
+        throw CliError("cannot read '" + nameOrFile + "': " + e.what());
     }
     return parsePlannerConfig(node, source, parameters, sections);
 }

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -249,8 +250,16 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
     }
 }
 
+void errt::cli::rejectFolder(const std::string &path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw CliError("'" + path + "' is a folder, not a file");
+}
+
 YAML::Node errt::cli::yamlLoadFile(const std::string &path)
 {
+    rejectFolder(path);
     try
     {
         return YAML::LoadFile(path);
@@ -262,5 +271,9 @@ YAML::Node errt::cli::yamlLoadFile(const std::string &path)
     catch (const YAML::Exception &e)
     {
         throw CliError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    }
+    catch (const std::exception &e)  // a read error (e.g. a device)
+    {
+        throw CliError("cannot read '" + path + "': " + e.what());
     }
 }

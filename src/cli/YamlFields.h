@@ -62,4 +62,7 @@ namespace errt::cli
                       const YamlHandlers &handlers);
     /** @brief Read and parse the YAML file @p path; CliError naming the file and line on failure. */
     YAML::Node yamlLoadFile(const std::string &path);
+
+    /** @brief Throw CliError naming @p path when it is a folder (reading one fails with a C++ library message). */
+    void rejectFolder(const std::string &path);
 }  // namespace errt::cli

@@ -155,6 +155,12 @@ elseif(CASE STREQUAL "config_wrong_type")
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)
   run("--config: cannot read config file 'nosuch' \\(and it is not a preset"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config nosuch)
+  file(MAKE_DIRECTORY "${WORK}/folder.yaml")
+  run("--config: '.*folder.yaml' is a folder, not a file" plan --map "${MAP}" --start 10.5 17.5 1.5
+      --config "${WORK}/folder.yaml")
+  run("--tuning: '.*folder.yaml' is a folder, not a file" explore --world "${MAP}" --start 10.5 17.5 1.5
+      --tuning "${WORK}/folder.yaml")
+  run("--index: '.*folder.yaml' is a folder, not a file" bench planning --index "${WORK}/folder.yaml")
 elseif(CASE STREQUAL "config_duplicate_key")
   # YAML forbids a key twice; a later value must not silently win.
   config(duplicate.yaml "K_nu: 1" "K_d: 2" "K_nu: 7")
