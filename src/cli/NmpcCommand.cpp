@@ -13,7 +13,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <iomanip>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -115,6 +115,10 @@ namespace
             {
                 throw errt::cli::CliError(std::string("--config: ") + e.what());
             }
+        // Ipopt prints its log on stdout, where it would break the JSON.
+        errt::cli::require(!args.json || config.options.printLevel == 0,
+                           "--json: solver.print_level " + std::to_string(config.options.printLevel) +
+                               " prints Ipopt's log on stdout, into the JSON; use print_level 0 with --json");
         const std::vector<Eigen::Vector3d> path = readPath(args.path);
 
         try
@@ -153,17 +157,17 @@ namespace
                 worst = std::max(
                     worst, (summary.states[j].head<3>() - path[std::min<std::size_t>(j, path.size() - 1)]).norm());
             const Eigen::VectorXd &u0 = summary.inputs.front();
-            char line[256];
-            std::cout << summary.briefReport() << "\n";
-            std::snprintf(line, sizeof(line), "path: %zu points (%s), Ts %.3g s; start (%.3f, %.3f, %.3f)\n",
-                          path.size(), path.size() >= n ? "first n_p used" : "last point repeated",
-                          config.options.sampleTime, x0[0], x0[1], x0[2]);
-            std::cout << line;
-            std::snprintf(line, sizeof(line), "first input: T %.4f, phi_ref %.4f, theta_ref %.4f\n", u0[0], u0[1],
-                          u0[2]);
-            std::cout << line;
-            std::snprintf(line, sizeof(line), "largest predicted position error over the horizon: %.3f m\n", worst);
-            std::cout << line;
+            // Streams, not a fixed buffer: a path at 1e300 m cut the lines short.
+            std::ostringstream text;
+            text << summary.briefReport() << "\n"
+                 << "path: " << path.size() << " points ("
+                 << (path.size() >= n ? "first n_p used" : "last point repeated") << "), Ts " << std::setprecision(3)
+                 << config.options.sampleTime << " s; start (" << std::fixed << x0[0] << ", " << x0[1] << ", " << x0[2]
+                 << ")\n"
+                 << std::setprecision(4) << "first input: T " << u0[0] << ", phi_ref " << u0[1] << ", theta_ref "
+                 << u0[2] << "\n"
+                 << std::setprecision(3) << "largest predicted position error over the horizon: " << worst << " m\n";
+            std::cout << text.str();
             std::cout << "actuation J_a = " << summary.actuationCost << " (" << (summary.succeeded() ? "" : "NOT ")
                       << "converged)" << std::endl;
         }

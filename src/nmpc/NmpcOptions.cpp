@@ -48,8 +48,9 @@ Eigen::VectorXd errt::NmpcOptions::getPreviousInput() const
 
 bool errt::NmpcOptions::isValid(std::string *error) const
 {
-    if (horizon < 1)
-        return fail(error, "horizon n_p must be >= 1, got " + std::to_string(horizon));
+    if (horizon < 1 || horizon > kMaxHorizon)
+        return fail(error,
+                    "horizon n_p must be in [1, " + std::to_string(kMaxHorizon) + "], got " + std::to_string(horizon));
     if (!std::isfinite(sampleTime) || sampleTime <= 0.0)
         return fail(error, "sampling time Ts must be > 0, got " + numberText(sampleTime));
     if (threads < 1 || threads > kMaxThreads)
@@ -110,8 +111,9 @@ bool errt::NmpcOptions::isValid(std::string *error) const
         return fail(error, "solver initial_barrier must be > 0, got " + numberText(initialBarrier));
     if (!std::isfinite(warmStartBarrier) || warmStartBarrier <= 0.0)
         return fail(error, "solver warm_start_barrier must be > 0, got " + numberText(warmStartBarrier));
-    if (maxIterations < 1)
-        return fail(error, "solver max_iterations must be >= 1, got " + std::to_string(maxIterations));
+    if (maxIterations < 1 || maxIterations > kMaxIterations)
+        return fail(error, "solver max_iterations must be in [1, " + std::to_string(kMaxIterations) + "], got " +
+                               std::to_string(maxIterations));
     if (printLevel < 0 || printLevel > 12)
         return fail(error, "solver print_level must be in [0, 12], got " + std::to_string(printLevel));
     return true;

@@ -225,6 +225,9 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/mumps.yaml" "solver:\n  linear_solver: mumps\n  print_level: 5\n")
   run(ok nmpc --path "${WORK}/line.csv" --config "${WORK}/mumps.yaml")
   expect_match("${OUT}${ERR}" "running with linear solver mumps")
+  # Ipopt's log goes to stdout: not with --json, whose output it would break.
+  run("--json: solver.print_level 5 prints Ipopt's log on stdout" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/mumps.yaml" --json)
   run("--config: cannot read config file '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
   # A folder given as the file: named, not a C++ library message ("basic_filebuf::underflow ...").
   run("--config: '.*' is a folder, not a file" nmpc --path "${WORK}/line.csv" --config "${WORK}")

@@ -66,7 +66,7 @@ namespace errt
         /** @brief Default options for the UAV model (see the class description for their sources). */
         NmpcOptions();
 
-        /** @brief Prediction horizon n_p (>= 1): number of inputs and of path references. */
+        /** @brief Prediction horizon n_p (1..kMaxHorizon): number of inputs and of path references. */
         unsigned int horizon{50};
         /** @brief Sampling time Ts [s] (> 0): time between consecutive path references. */
         double sampleTime{0.5};
@@ -91,7 +91,7 @@ namespace errt
         double acceptableTolerance{1e-4};
         /** @brief Ipopt `constr_viol_tol`: tolerance on the dynamics constraints (> 0). */
         double constraintTolerance{1e-6};
-        /** @brief Ipopt `max_iter` (>= 1). */
+        /** @brief Ipopt `max_iter` (1..kMaxIterations). */
         unsigned int maxIterations{100};
         /** @brief Problem formulation (see docs/nmpc.md for the measurements behind the default). */
         Formulation formulation{Formulation::MultipleShooting};
@@ -120,6 +120,11 @@ namespace errt
         unsigned int threads{2};
         /** @brief Upper bound of threads. */
         static constexpr unsigned int kMaxThreads = 64;
+        /** @brief Upper bound of horizon, as the planner's `n_p` (4294967295 made the solver allocate until it failed).
+         */
+        static constexpr unsigned int kMaxHorizon = 1000;
+        /** @brief Upper bound of maxIterations: Ipopt's `max_iter` is an int (larger values wrapped to negative). */
+        static constexpr unsigned int kMaxIterations = 1000000;
         /** @brief Ipopt `mu_strategy`: true = adaptive, false = monotone. */
         bool adaptiveBarrier{false};
         /** @brief Ipopt `print_level` (0..12); 0 keeps Ipopt silent. */

@@ -41,7 +41,9 @@ TEST(NmpcOptions, DefaultsAreThePapersAndValid)
 TEST(NmpcOptions, MessagesNameTheBrokenBound)
 {
     using O = errt::NmpcOptions;
-    expectInvalid([](O &o) { o.horizon = 0; }, "horizon n_p must be >= 1, got 0");
+    expectInvalid([](O &o) { o.horizon = 0; }, "horizon n_p must be in [1, 1000], got 0");
+    // 4294967295 made the solver allocate until std::bad_alloc.
+    expectInvalid([](O &o) { o.horizon = 4294967295u; }, "horizon n_p must be in [1, 1000], got 4294967295");
     expectInvalid([](O &o) { o.sampleTime = 0.0; }, "sampling time Ts must be > 0, got 0");
     expectInvalid([](O &o) { o.sampleTime = -1.0; }, "sampling time Ts must be > 0, got -1");
     expectInvalid([](O &o) { o.sampleTime = std::nan(""); }, "sampling time Ts must be > 0");
@@ -63,7 +65,10 @@ TEST(NmpcOptions, MessagesNameTheBrokenBound)
     expectInvalid([](O &o) { o.previousInput = Eigen::VectorXd::Ones(2); }, "u_prev must have 3 entries");
     expectInvalid([](O &o) { o.tolerance = 0; }, "solver tolerance must be > 0");
     expectInvalid([](O &o) { o.acceptableTolerance = 1e-9; }, "acceptable_tolerance must be >= tolerance");
-    expectInvalid([](O &o) { o.maxIterations = 0; }, "max_iterations must be >= 1, got 0");
+    expectInvalid([](O &o) { o.maxIterations = 0; }, "max_iterations must be in [1, 1000000], got 0");
+    // Ipopt's max_iter is an int: 4294967295 became -1, which Ipopt refused with a line on stdout.
+    expectInvalid([](O &o) { o.maxIterations = 4294967295u; },
+                  "max_iterations must be in [1, 1000000], got 4294967295");
     expectInvalid([](O &o) { o.initialBarrier = -1; }, "initial_barrier must be > 0");
     expectInvalid([](O &o) { o.threads = 0; }, "threads must be within [1, 64], got 0");
     expectInvalid([](O &o) { o.threads = 65; }, "threads must be within [1, 64], got 65");

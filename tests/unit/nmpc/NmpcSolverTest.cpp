@@ -271,7 +271,7 @@ TEST(NmpcSolver, BadInputGivesAClearError)
     }
     catch (const errt::Exception &e)
     {
-        EXPECT_NE(std::string(e.what()).find("horizon n_p must be >= 1, got 0"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("horizon n_p must be in [1, 1000], got 0"), std::string::npos) << e.what();
     }
     bad = {};
     bad.sampleTime = -0.5;
