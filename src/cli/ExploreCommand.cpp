@@ -138,6 +138,8 @@ namespace
         override(args.timeLimitOption, args.timeLimit, options.timeLimit);
         override(args.planningChargeOption, args.planningCharge, options.planningCharge);
 
+        const std::string out = args.out.empty() ? defaultOut(args, options) : args.out;
+        errt::cli::refuseInputsAmongOutputs(out, {{"--world", args.world}, {"--tuning", args.tuning}});
         std::optional<errt::ExplorationMission> mission;
         try
         {
@@ -150,7 +152,6 @@ namespace
                 message += " (the world's own start; give another with --start X Y Z)";
             throw errt::cli::CliError(message);
         }
-        const std::string out = args.out.empty() ? defaultOut(args, options) : args.out;
         errt::cli::createOutputFolder(out);  // before the mission, not after it
         const bool tty = isatty(fileno(stderr)) != 0;
         if (!args.quiet)

@@ -102,6 +102,28 @@ nlohmann::json errt::cli::summaryJson(const MissionSummary &s)
     return j;
 }
 
+const std::vector<std::string> &errt::cli::missionOutputNames()
+{
+    static const std::vector<std::string> names{"summary.json", "tuning.yaml",    "coverage.csv",    "trajectory.csv",
+                                                "plans.csv",    "candidates.csv", "map_topdown.csv", "final_map.bt",
+                                                "coverage.png", "map.png"};
+    return names;
+}
+
+void errt::cli::refuseInputsAmongOutputs(const std::string &dir,
+                                         const std::vector<std::pair<std::string, std::string>> &inputs)
+{
+    namespace fs = std::filesystem;
+    for (const auto &[flag, path] : inputs)
+        for (const std::string &name : missionOutputNames())
+        {
+            std::error_code ec;
+            if (fs::equivalent(path, fs::path(dir) / name, ec) && !ec)
+                throw CliError("--out " + dir + ": the " + flag + " file " + path + " is the mission's " + name +
+                               " there, which the mission would overwrite; give another --out (or copy the file)");
+        }
+}
+
 void errt::cli::writeMissionOutputs(const std::string &dir, const ExplorationMission &mission,
                                     const MissionSummary &summary, const nlohmann::json &extra)
 {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace errt::cli
@@ -24,6 +25,16 @@ namespace errt::cli
      */
     void writeMissionOutputs(const std::string &dir, const ExplorationMission &mission, const MissionSummary &summary,
                              const nlohmann::json &extra);
+
+    /** @brief The names of the files a mission writes into its folder (writeMissionOutputs(), plotMission()). */
+    const std::vector<std::string> &missionOutputNames();
+
+    /**
+     * @brief Throw CliError when one of @p inputs (flag, path) is a file that a mission writes in @p dir (it would be
+     * overwritten, e.g. `--world DIR/final_map.bt --out DIR`). Call before the mission.
+     */
+    void refuseInputsAmongOutputs(const std::string &dir,
+                                  const std::vector<std::pair<std::string, std::string>> &inputs);
 
     /**
      * @brief Draw the mission's pictures (coverage.png, map.png) from the files in @p dir with the plotting

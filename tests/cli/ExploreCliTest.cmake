@@ -74,6 +74,16 @@ if(CASE STREQUAL "complete")
   file(READ "${WORK}/a/tuning.yaml" tuning)
   expect_match("${tuning}" "\nseed: 3\n")
   expect_match("${tuning}" "\n  planning_charge: 0.1\n")
+  # An input that the mission would overwrite in its --out folder is refused before anything is written.
+  file(SHA256 "${WORK}/c/tuning.yaml" before)
+  run("--out .*/c: the --tuning file .*/c/tuning.yaml is the mission's tuning.yaml there" explore --world "${WORLD}"
+      --tuning "${WORK}/c/tuning.yaml" --quiet --no-plots --out "${WORK}/c")
+  run("--out .*/c: the --world file .*/c/final_map.bt is the mission's final_map.bt there" explore
+      --world "${WORK}/c/final_map.bt" --start 2.5 2.5 1.5 ${FAST} --out "${WORK}/c")
+  file(SHA256 "${WORK}/c/tuning.yaml" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "a refused mission changed the folder's tuning.yaml")
+  endif()
 elseif(CASE STREQUAL "pictures")
   run(ok explore --world "${WORLD}" --seed 1 ${FAST} --out "${WORK}/p")
   foreach(f coverage.png map.png)
