@@ -36,6 +36,51 @@ namespace
         return "unknown command '" + rest.front() + "' for '" + path + "'; expected one of: " + names;
     }
 
+    /**
+     * Empty, or why an option that takes a value was given none: an empty value, or a flag of the same command in its
+     * place (`--out --no-plots`), which CLI11 takes as the value: a folder named `--no-plots` was made, the flag lost.
+     * Negative numbers (`--start -1 2 3`) are values. Runs before the parse, whose callbacks run the commands.
+     */
+    std::string missingValue(const CLI::App &app, int argc, char **argv)
+    {
+        const CLI::App *command = &app;
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            if (arg == "--")
+                break;
+            if (arg.empty() || arg[0] != '-')
+            {
+                for (const CLI::App *sub :
+                     command->get_subcommands([&](const CLI::App *c) { return c->check_name(arg); }))
+                    command = sub;
+                continue;
+            }
+            const std::size_t equals = arg.find('=');
+            const std::string name = arg.substr(0, equals);
+            const CLI::Option *option = command->get_option_no_throw(name);
+            if (option == nullptr || option->get_items_expected_min() <= 0)
+                continue;
+            if (equals != std::string::npos)
+            {
+                if (equals + 1 == arg.size())
+                    return name + ": empty value";
+                continue;
+            }
+            // The first value only: for too few of several (`--start 1 2 --out F`), CLI11's count is clearer.
+            if (i + 1 >= argc)
+                continue;
+            const std::string value = argv[i + 1];
+            if (value.empty())
+                return name + ": empty value";
+            const std::string valueName = value.substr(0, value.find('='));
+            if (value.size() > 1 && value[0] == '-' && command->get_option_no_throw(valueName) != nullptr)
+                return name + ": expected a value, got the option " + valueName +
+                       " (a value that starts with '-' goes after '=': " + name + "=VALUE)";
+        }
+        return {};
+    }
+
     /** The help of @p app and of every command below it, each under its full name (CLI11's own --help-all
      *  shows one level of subcommands without their options). */
     void printAllHelp(const CLI::App &app, const std::string &parents)
@@ -65,6 +110,12 @@ int main(int argc, char **argv)
 
     try
     {
+        const std::string missing = missingValue(app, argc, argv);
+        if (!missing.empty())
+        {
+            std::cerr << "errt: error: " << missing << " (see --help)" << std::endl;
+            return 2;
+        }
         app.parse(argc, argv);
     }
     catch (const CLI::CallForHelp &e)

@@ -116,6 +116,17 @@ elseif(CASE STREQUAL "bad_integers")
   run("unknown command 'foo' for 'errt world'; expected one of: generate, info, import" world foo)
   run(ok --version)
   expect_match("${OUT}" "^errt [0-9]+\\.[0-9]+\\.[0-9]+")
+  # An option without its value: CLI11 took the next flag as the value (a folder named --no-plots was made, the
+  # flag lost) or an empty one as 0. Negative numbers stay values.
+  run("--out: expected a value, got the option --no-plots" explore --world "${WORLD}" --out --no-plots --quiet)
+  run("--out: empty value" explore --world "${WORLD}" --out= --no-plots)
+  run("--map: expected a value, got the option --start" plan --map --start ${START})
+  run("--planning-charge: empty value" explore --world "${WORLD}" --planning-charge= ${FAST})
+  run("--worlds: expected a value, got the option --runs" bench exploration --worlds --runs 1)
+  run("--start \\(-1, 2, 3\\) is outside the map bounds" plan --map "${MAP}" --start -1 2 3)
+  if(EXISTS "${WORK}/--no-plots" OR EXISTS "--no-plots")
+    message(FATAL_ERROR "a flag was taken as the output folder")
+  endif()
   # Leading zeros are decimal (CLI11 alone reads 010 as octal 8).
   run(ok plan --map "${MAP}" --start ${START} --goals 010 --iterations 100 --json)
   string(JSON goals LENGTH "${OUT}" candidates)
