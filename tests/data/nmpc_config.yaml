@@ -1,4 +1,4 @@
-# NMPC settings for `errt nmpc --config`: a shorter horizon, the paper's other values.
+# NMPC settings for `errt nmpc --config`: a shorter horizon; the paper's Ts and u_ref, the authors' weights and bounds.
 n_p: 20
 Ts: 0.5
 Q_x: [30, 30, 30, 2, 2, 2, 4, 4]
