@@ -152,7 +152,7 @@ namespace
         try
         {
             errt::cli::rejectFolder(file);
-            root = YAML::LoadFile(file);
+            root = errt::cli::yamlLoadOneDocument(file, file);
         }
         catch (const errt::cli::CliError &e)
         {

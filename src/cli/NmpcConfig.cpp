@@ -82,7 +82,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
              yamlRejectDuplicateKeys(n, s, "solver.ipopt");
              for (const auto &entry : n)
              {
-                 const std::string name = entry.first.as<std::string>();
+                 const std::string name = errt::cli::yamlKey(s, entry.first);
                  if (!entry.second.IsScalar())
                      throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) + ": expected a single value");
                  if (name == "mu_init" || name == "warm_start_init_point")

@@ -86,7 +86,7 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
     yamlRejectDuplicateKeys(node, source, "");
     for (const auto &entry : node)
     {
-        const std::string key = entry.first.as<std::string>();
+        const std::string key = yamlKey(source, entry.first);
         if (std::find(sections.begin(), sections.end(), key) != sections.end())
         {
             found[key] = entry.second;
@@ -133,7 +133,7 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
         {
             source = nameOrFile;
             rejectFolder(nameOrFile);
-            node = YAML::LoadFile(nameOrFile);
+            node = yamlLoadOneDocument(nameOrFile, nameOrFile);
         }
     }
     catch (const YAML::BadFile &)

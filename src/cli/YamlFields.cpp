@@ -90,20 +90,40 @@ double errt::cli::yamlNumber(const std::string &source, const std::string &key, 
     return value;
 }
 
+std::string errt::cli::yamlKey(const std::string &source, const YAML::Node &key)
+{
+    if (!key.IsScalar())
+        throw CliError(source + (key.Mark().is_null() ? "" : ":" + std::to_string(key.Mark().line + 1)) +
+                       ": a key must be plain text, not a list or a map");
+    return key.Scalar();
+}
+
+YAML::Node errt::cli::yamlLoadOneDocument(const std::string &path, const std::string &source)
+{
+    std::vector<YAML::Node> documents = YAML::LoadAllFromFile(path);
+    if (documents.size() > 1)
+        throw CliError(source + ": holds " + std::to_string(documents.size()) +
+                       " YAML documents (separated by '---'); a configuration is one");
+    return documents.empty() ? YAML::Node() : documents.front();
+}
+
 unsigned long long errt::cli::yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
                                           unsigned long long max, unsigned long long min)
 {
     if (!node.IsScalar())
         throw CliError(yamlWhere(source, key, node) + ": expected an integer");
+    // Decimal digits with an optional sign, as the command line reads them: yaml-cpp alone reads 010 as octal 8
+    // and 0x10 as 16.
+    const std::string &text = node.Scalar();
+    const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
     long long value = 0;
-    try
-    {
-        value = node.as<long long>();
-    }
-    catch (const YAML::Exception &)
-    {
-        throw CliError(yamlWhere(source, key, node) + ": expected an integer, got '" + node.Scalar() + "'");
-    }
+    const auto [end, ec] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
+    if (text.size() == skip || end != text.data() + text.size() || ec == std::errc::invalid_argument ||
+        (skip == 1 && text.size() > 1 && (text[1] == '-' || text[1] == '+')))
+        throw CliError(yamlWhere(source, key, node) + ": expected an integer, got '" + text + "'");
+    if (ec == std::errc::result_out_of_range)
+        throw CliError(yamlWhere(source, key, node) + ": " + text + " is too " + (text[0] == '-' ? "small" : "large") +
+                       " (at most " + std::to_string(max) + ")");
     // Only what the type can hold is checked here; the parameter's own range is checked where it is used.
     if (value < 0 || static_cast<unsigned long long>(value) < min)
         throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() +
@@ -213,7 +233,7 @@ void errt::cli::yamlRejectDuplicateKeys(const YAML::Node &node, const std::strin
     std::map<std::string, YAML::Node> seen;
     for (const auto &entry : node)
     {
-        const std::string key = entry.first.as<std::string>();
+        const std::string key = yamlKey(source, entry.first);
         const auto [it, inserted] = seen.emplace(key, entry.first);
         if (inserted)
             continue;
@@ -236,7 +256,7 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
     yamlRejectDuplicateKeys(node, source, what);
     for (const auto &entry : node)
     {
-        const std::string key = entry.first.as<std::string>();
+        const std::string key = yamlKey(source, entry.first);
         const auto it = handlers.find(key);
         if (it != handlers.end())
         {
@@ -262,7 +282,11 @@ YAML::Node errt::cli::yamlLoadFile(const std::string &path)
     rejectFolder(path);
     try
     {
-        return YAML::LoadFile(path);
+        return yamlLoadOneDocument(path, path);
+    }
+    catch (const CliError &)
+    {
+        throw;
     }
     catch (const YAML::BadFile &)
     {

@@ -155,6 +155,23 @@ elseif(CASE STREQUAL "config_wrong_type")
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)
   run("--config: cannot read config file 'nosuch' \\(and it is not a preset"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config nosuch)
+  # Integers are decimal, as on the command line (yaml-cpp alone read 010 as 8 and 0x10 as 16).
+  config(hex.yaml "seed: 0x10")
+  run("--config: hex.yaml:2: key 'seed': expected an integer, got '0x10'"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config hex.yaml)
+  config(octal.yaml "n_goal: 010" "iter: 100")
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config octal.yaml --json)
+  string(JSON goals LENGTH "${OUT}" candidates)
+  if(NOT goals EQUAL 10)
+    message(FATAL_ERROR "n_goal: 010 gave ${goals} candidates, expected 10")
+  endif()
+  # A list as a key, and a second document, were a yaml-cpp message without the file, and silently ignored.
+  config(complex_key.yaml "? [a, b]" ": 1")
+  run("--config: complex_key.yaml:2: a key must be plain text, not a list or a map"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config complex_key.yaml)
+  config(two_documents.yaml "K_d: 1" "---" "K_d: 2")
+  run("--config: two_documents.yaml: holds 2 YAML documents"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config two_documents.yaml)
   file(MAKE_DIRECTORY "${WORK}/folder.yaml")
   run("--config: '.*folder.yaml' is a folder, not a file" plan --map "${MAP}" --start 10.5 17.5 1.5
       --config "${WORK}/folder.yaml")
