@@ -57,6 +57,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -140,75 +141,105 @@ namespace
         throw errt::cli::CliError("--index: no snapshots.yaml in " + tried + "; give one with --index");
     }
 
-    Eigen::Vector3d vector3(const YAML::Node &node, const std::string &what)
-    {
-        errt::cli::require(node.IsSequence() && node.size() == 3, what + ": expected a list of 3 numbers");
-        return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
-    }
-
     std::vector<Snapshot> readIndex(const std::string &file)
     {
+        using namespace errt::cli;
         YAML::Node root;
         try
         {
-            errt::cli::rejectFolder(file);
-            root = errt::cli::yamlLoadOneDocument(file, file);
+            rejectFolder(file);
+            root = yamlLoadOneDocument(file, file);
         }
-        catch (const errt::cli::CliError &e)
+        catch (const CliError &e)
         {
-            throw errt::cli::CliError(std::string("--index: ") + e.what());
+            throw CliError(std::string("--index: ") + e.what());
         }
         catch (const std::exception &e)  // YAML errors, and read errors (e.g. a device)
         {
-            throw errt::cli::CliError("--index: cannot read '" + file + "': " + e.what());
+            throw CliError("--index: cannot read '" + file + "': " + e.what());
         }
-        const YAML::Node list = root["snapshots"];
-        errt::cli::require(list && list.IsSequence() && list.size() > 0,
-                           "--index: '" + file + "' has no 'snapshots' list");
         std::vector<Snapshot> out;
+        std::vector<std::string> lines;  // of each snapshot's entry
         const fs::path dir = fs::path(file).parent_path();
-        for (const YAML::Node &entry : list)
-        {
+        // As strict as every other YAML input: unknown or repeated keys, wrong types and non-finite numbers are
+        // errors naming the file and line.
+        const auto readSnapshot = [&](const YAML::Node &entry) {
             Snapshot s;
             const std::string line = std::to_string(entry.Mark().line + 1);
-            const auto field = [&](const char *key) {
-                const YAML::Node n = entry[key];
-                errt::cli::require(n.IsDefined() && !n.IsNull(),
-                                   "--index: " + file + ":" + line + ": the snapshot has no '" + key +
-                                       "' (each needs name, file, explored, start, bounds)");
-                return n;
-            };
-            try
-            {
-                s.name = field("name").as<std::string>();
-                const std::string where = "--index: " + file + ": snapshot '" + s.name + "'";
-                const fs::path f = field("file").as<std::string>();
-                s.file = (f.is_absolute() ? f : dir / f).string();
-                s.explored = field("explored").as<double>();
-                s.start = vector3(field("start"), where + " start");
-                const YAML::Node b = field("bounds");
-                errt::cli::require(b.IsSequence() && b.size() == 6, where + " bounds: expected 6 numbers");
-                s.bounds.min = Eigen::Vector3d(b[0].as<double>(), b[1].as<double>(), b[2].as<double>());
-                s.bounds.max = Eigen::Vector3d(b[3].as<double>(), b[4].as<double>(), b[5].as<double>());
-                errt::cli::require(s.bounds.isValid(), where + " bounds: max must exceed min on every axis");
-            }
-            catch (const YAML::Exception &e)
-            {
-                throw errt::cli::CliError("--index: " + file + ":" +
-                                          (e.mark.line >= 0 ? std::to_string(e.mark.line + 1) : line) + ": " + e.msg);
-            }
+            std::set<std::string> given;
+            const auto note = [&given](const char *key) { given.insert(key); };
+            yamlParseMap(entry, file, "snapshots",
+                         {{"name",
+                           [&](const YAML::Node &n) {
+                               note("name");
+                               s.name = yamlText(file, "name", n);
+                           }},
+                          {"file",
+                           [&](const YAML::Node &n) {
+                               note("file");
+                               const fs::path f = yamlText(file, "file", n);
+                               s.file = (f.is_absolute() ? f : dir / f).string();
+                           }},
+                          {"world", [&](const YAML::Node &) {}},  // how it was made (documentation)
+                          {"seed", [&](const YAML::Node &n) { yamlInteger(file, "seed", n, ~0ULL); }},
+                          {"explored",
+                           [&](const YAML::Node &n) {
+                               note("explored");
+                               s.explored = yamlNumber(file, "explored", n);
+                               if (s.explored < 0.0 || s.explored > 1.0)
+                                   throw CliError(yamlWhere(file, "explored", n) + ": " + n.Scalar() +
+                                                  " is not a fraction in [0, 1]");
+                           }},
+                          {"start",
+                           [&](const YAML::Node &n) {
+                               note("start");
+                               s.start = yamlVector(file, "start", n, 3);
+                           }},
+                          {"bounds", [&](const YAML::Node &n) {
+                               note("bounds");
+                               const Eigen::VectorXd b = yamlVector(file, "bounds", n, 6);
+                               s.bounds.min = b.head<3>();
+                               s.bounds.max = b.tail<3>();
+                               if (!s.bounds.isValid())
+                                   throw CliError(yamlWhere(file, "bounds", n) + ": max must exceed min on every axis");
+                           }}});
+            for (const char *key : {"name", "file", "explored", "start", "bounds"})
+                require(given.count(key) == 1, "--index: " + file + ":" + line + ": the snapshot has no '" + key +
+                                                   "' (each needs name, file, explored, start, bounds)");
+            return s;
+        };
+        try
+        {
+            yamlParseMap(root, file, "",
+                         {{"snapshots", [&](const YAML::Node &list) {
+                               if (!list.IsSequence())
+                                   throw CliError(yamlWhere(file, "snapshots", list) + ": expected a list");
+                               for (const YAML::Node &entry : list)
+                               {
+                                   out.push_back(readSnapshot(entry));
+                                   lines.push_back(std::to_string(entry.Mark().line + 1));
+                               }
+                           }}});
+        }
+        catch (const CliError &e)
+        {
+            throw CliError(std::string("--index: ") + e.what());
+        }
+        require(!out.empty(), "--index: '" + file + "' has no 'snapshots' list");
+        for (std::size_t k = 0; k < out.size(); ++k)
+        {
+            const Snapshot &s = out[k];
             // The name is part of a file name (planning_<name>.log) and of the database's experiment names.
             const bool fileName =
                 !s.name.empty() && s.name != "." && s.name != ".." &&
                 std::all_of(s.name.begin(), s.name.end(), [](char c) {
                     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
                 });
-            errt::cli::require(fileName, "--index: " + file + ":" + line + ": snapshot name '" + s.name +
-                                             "' must be letters, digits, '_', '-' or '.' (it names its log file)");
-            for (const Snapshot &earlier : out)
-                errt::cli::require(earlier.name != s.name,
-                                   "--index: " + file + ":" + line + ": snapshot name '" + s.name + "' is used twice");
-            out.push_back(s);
+            require(fileName, "--index: " + file + ":" + lines[k] + ": snapshot name '" + s.name +
+                                  "' must be letters, digits, '_', '-' or '.' (it names its log file)");
+            for (std::size_t e = 0; e < k; ++e)
+                require(out[e].name != s.name,
+                        "--index: " + file + ":" + lines[k] + ": snapshot name '" + s.name + "' is used twice");
         }
         return out;
     }

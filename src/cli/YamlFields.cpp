@@ -90,6 +90,13 @@ double errt::cli::yamlNumber(const std::string &source, const std::string &key, 
     return value;
 }
 
+std::string errt::cli::yamlText(const std::string &source, const std::string &key, const YAML::Node &node)
+{
+    if (!node.IsScalar())
+        throw CliError(yamlWhere(source, key, node) + ": expected a text");
+    return node.Scalar();
+}
+
 std::string errt::cli::yamlKey(const std::string &source, const YAML::Node &key)
 {
     if (!key.IsScalar())

@@ -24,6 +24,8 @@ namespace errt::cli
     /** @brief "SOURCE:LINE: key 'KEY' is unknown (did you mean 'K'?); known keys: ..." for an unknown @p key. */
     std::string yamlUnknownKey(const std::string &source, const std::string &key, const YAML::Node &node,
                                const std::vector<std::string> &known);
+    /** @brief A text (a scalar), else CliError naming @p key. */
+    std::string yamlText(const std::string &source, const std::string &key, const YAML::Node &node);
     /** @brief A finite number, else CliError naming @p key. */
     double yamlNumber(const std::string &source, const std::string &key, const YAML::Node &node);
     /** @brief An integer in [@p min, @p max], else CliError naming @p key (the parameter's own range may be checked

@@ -235,6 +235,23 @@ elseif(CASE STREQUAL "bad_input")
              "  - {name: ../up, file: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
   run("--index: .*path.yaml:2: snapshot name '../up' must be letters, digits" bench planning
       --index "${WORK}/path.yaml" --out "${WORK}/out")
+  # The index is read as strictly as the other YAML inputs (a key given twice, an unknown key and a NaN fraction
+  # were taken).
+  file(WRITE "${WORK}/strict.yaml" "snapshots:\n"
+             "  - {name: a, name: b, file: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
+  run("--index: .*strict.yaml:2: key 'snapshots.name' is given twice" bench planning --index "${WORK}/strict.yaml"
+      --out "${WORK}/out")
+  file(WRITE "${WORK}/strict.yaml" "snapshots:\n"
+             "  - {name: a, fle: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
+  run("--index: .*strict.yaml:2: key 'snapshots.fle' is unknown \\(did you mean 'file'\\?\\)" bench planning
+      --index "${WORK}/strict.yaml" --out "${WORK}/out")
+  file(WRITE "${WORK}/strict.yaml" "snapshots:\n"
+             "  - {name: a, file: a.bt, explored: .nan, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
+  run("--index: .*strict.yaml:2: key 'explored': expected a finite number" bench planning
+      --index "${WORK}/strict.yaml" --out "${WORK}/out")
+  file(WRITE "${WORK}/strict.yaml" "just a scalar\n")
+  run("--index: .*strict.yaml: the configuration must be a map of keys to values" bench planning
+      --index "${WORK}/strict.yaml" --out "${WORK}/out")
   # A folder that cannot be written is refused before the first run (OMPL wrote its log elsewhere, and exit 0).
   set(RUN_DIRECTORY "${WORK}")
   run("cannot write into the output folder /proc/self" bench planning --snapshots cave30 --runs 1
