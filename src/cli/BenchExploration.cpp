@@ -368,18 +368,32 @@ namespace
 
         static Sweep fromJson(const nlohmann::json &j, const std::string &source)
         {
+            // nlohmann converts any number: -1 became 4294967295 runs, 2.9 became 2.
+            const auto whole = [&](const char *key, std::uint64_t low, std::uint64_t high) {
+                const nlohmann::json &v = j.at(key);
+                if (!v.is_number_unsigned() || v.get<std::uint64_t>() < low || v.get<std::uint64_t>() > high)
+                    throw CliError(std::string("'") + key + "' is " + v.dump() + ", not a whole number in [" +
+                                   std::to_string(low) + ", " + std::to_string(high) + "]");
+                return v.get<std::uint64_t>();
+            };
+            const auto real = [&](const char *key) -> std::optional<double> {
+                const nlohmann::json &v = j.at(key);
+                if (v.is_null())
+                    return std::nullopt;
+                if (!v.is_number() || !std::isfinite(v.get<double>()))
+                    throw CliError(std::string("'") + key + "' is " + v.dump() + ", not a finite number or null");
+                return v.get<double>();
+            };
             try
             {
                 Sweep s;
                 s.planners = j.at("planners").get<std::vector<std::string>>();
                 s.tunings = j.at("tunings").get<std::vector<std::string>>();
                 s.worlds = j.at("worlds").get<std::vector<std::string>>();
-                s.runs = j.at("runs").get<unsigned int>();
-                s.seedBase = j.at("seed_base").get<std::uint64_t>();
-                if (!j.at("time_limit_s").is_null())
-                    s.timeLimit = j.at("time_limit_s").get<double>();
-                if (!j.at("planning_charge_s").is_null())
-                    s.planningCharge = j.at("planning_charge_s").get<double>();
+                s.runs = static_cast<unsigned int>(whole("runs", 1, 1000000));
+                s.seedBase = whole("seed_base", 0, std::numeric_limits<std::uint64_t>::max());
+                s.timeLimit = real("time_limit_s");
+                s.planningCharge = real("planning_charge_s");
                 if (j.contains("tuning_digests"))
                     s.tuningDigests = j.at("tuning_digests").get<std::vector<std::string>>();
                 if (j.contains("world_digests"))

@@ -71,6 +71,16 @@ if(CASE STREQUAL "shards_merge")
   run(ok bench exploration --runs 3 --worlds "${DATA}/two_rooms.bt" --tunings "${WORK}/edited/mission_fast.yaml"
       --planning-charge 0.1 --quiet --no-plots --shard 2/2 --out "${WORK}/s2edited")
   run(".*different sweeps .*tuning_digests" bench merge "${WORK}/s1" "${WORK}/s2edited" --out "${WORK}/mixed2")
+  # A bench.json edited by hand: its numbers are checked, not converted (-1 runs became 4294967295, 2.9 became 2).
+  file(READ "${WORK}/s1/bench.json" bench)
+  foreach(runs -1 2.9 0)
+    string(JSON edited SET "${bench}" sweep runs "${runs}")
+    file(MAKE_DIRECTORY "${WORK}/runs${runs}")
+    file(WRITE "${WORK}/runs${runs}/bench.json" "${edited}")
+    file(COPY "${WORK}/s1/runs.csv" "${WORK}/s1/coverage.csv" DESTINATION "${WORK}/runs${runs}")
+    run(".*bench.json: 'runs' is ${runs}, not a whole number in \\[1, 1000000\\]" bench merge "${WORK}/runs${runs}"
+        --out "${WORK}/merged_runs")
+  endforeach()
 elseif(CASE STREQUAL "outputs")
   run(ok bench exploration --runs 1 ${SWEEP} --keep-runs --out "${WORK}/o")
   file(STRINGS "${WORK}/o/runs.csv" lines)
