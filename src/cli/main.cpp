@@ -81,6 +81,22 @@ namespace
         return {};
     }
 
+    /**
+     * @p status, or 1 with an error when what went to standard output (e.g. `errt plan --json > plan.json`, or the
+     * help) did not arrive.
+     */
+    int withStandardOutput(int status)
+    {
+        errno = 0;
+        std::cout.flush();
+        if (std::cout)
+            return status;
+        const int error = errno;
+        std::cerr << "errt: error: cannot write to standard output" << (error != 0 ? ": " : "")
+                  << (error != 0 ? std::strerror(error) : "") << std::endl;
+        return 1;
+    }
+
     /** The help of @p app and of every command below it, each under its full name (CLI11's own --help-all
      *  shows one level of subcommands without their options). */
     void printAllHelp(const CLI::App &app, const std::string &parents)
@@ -120,16 +136,16 @@ int main(int argc, char **argv)
     }
     catch (const CLI::CallForHelp &e)
     {
-        return app.exit(e);
+        return withStandardOutput(app.exit(e));
     }
     catch (const CLI::CallForAllHelp &)
     {
         printAllHelp(app, "");
-        return 0;
+        return withStandardOutput(0);
     }
     catch (const CLI::CallForVersion &e)
     {
-        return app.exit(e);
+        return withStandardOutput(app.exit(e));
     }
     catch (const CLI::ParseError &e)
     {
@@ -155,15 +171,5 @@ int main(int argc, char **argv)
         std::cerr << "errt: error: " << e.what() << std::endl;
         return 1;
     }
-    // What went to standard output (e.g. `errt plan --json > plan.json`) must have arrived.
-    errno = 0;
-    std::cout.flush();
-    if (!std::cout)
-    {
-        const int error = errno;
-        std::cerr << "errt: error: cannot write to standard output" << (error != 0 ? ": " : "")
-                  << (error != 0 ? std::strerror(error) : "") << std::endl;
-        return 1;
-    }
-    return 0;
+    return withStandardOutput(0);
 }

@@ -41,6 +41,14 @@ elseif(CASE STREQUAL "output_failures")
   if(NOT rc EQUAL 1 OR NOT err MATCHES "^errt: error: cannot write to standard output")
     message(FATAL_ERROR "plan --json > /dev/full: exit ${rc}, stderr: ${err}")
   endif()
+  # The help and the version too (they exited 0 with nothing written).
+  foreach(flag --help --help-all --version)
+    execute_process(COMMAND "${ERRT}" ${flag} OUTPUT_FILE /dev/full ERROR_VARIABLE err RESULT_VARIABLE rc
+                    TIMEOUT ${TIMEOUT})
+    if(NOT rc EQUAL 1 OR NOT err MATCHES "^errt: error: cannot write to standard output")
+      message(FATAL_ERROR "errt ${flag} > /dev/full: exit ${rc}, stderr: ${err}")
+    endif()
+  endforeach()
   # An output folder that exists but cannot be written: refused before the mission, not after it.
   run("cannot write into the output folder /proc/self" explore --world "${WORLD}" ${FAST} --out /proc/self)
   # A rerun into a mission folder whose write fails leaves no summary.json (written last): no mix of two missions
