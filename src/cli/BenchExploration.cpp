@@ -829,6 +829,9 @@ namespace
         for (std::size_t i = 0; i < sweep.size(); ++i)
             if (i % shardCount == shardIndex - 1)
                 selected.push_back(sweep.run(i));
+        if (selected.empty() && !args.quiet)
+            std::cerr << "errt bench exploration: warning: shard " << args.shard << " holds no run of this "
+                      << sweep.size() << "-run sweep (more shards than runs)" << std::endl;
 
         errt::cli::createOutputFolder(args.out);
         removeEarlierReport(args.out, true);

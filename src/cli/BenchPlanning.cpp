@@ -345,7 +345,10 @@ namespace
         // OMPL's global seed (the log's "random seed" line) from the run's seed; every random choice of a run is
         // seeded in the pre-run event below.
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(parameters.seed));
-        parameters.planner = errt::ExplorationPlanner::ERRT;
+        // The planners of a benchmark are its --planners; a config that names one would be silently overridden.
+        errt::cli::require(parameters.planner == errt::ExplorationPlanner::ERRT,
+                           "--config: sets planner '" + std::string(errt::toString(parameters.planner)) +
+                               "'; a benchmark takes its planners from --planners, so leave 'planner' out of it");
         const std::string invalid = parameters.validate();
         errt::cli::require(invalid.empty(), invalid);
 

@@ -235,6 +235,10 @@ elseif(CASE STREQUAL "bad_input")
              "  - {name: ../up, file: a.bt, explored: 0.3, start: [1, 1, 1], bounds: [0, 0, 0, 2, 2, 2]}\n")
   run("--index: .*path.yaml:2: snapshot name '../up' must be letters, digits" bench planning
       --index "${WORK}/path.yaml" --out "${WORK}/out")
+  # A config that names a planner would be overridden by --planners: refused, as bench exploration refuses it.
+  file(WRITE "${WORK}/planner.yaml" "planner: nbvp\n")
+  run("--config: sets planner 'nbvp'; a benchmark takes its planners from --planners" bench planning
+      --config "${WORK}/planner.yaml" --out "${WORK}/out")
   # The index is read as strictly as the other YAML inputs (a key given twice, an unknown key and a NaN fraction
   # were taken).
   file(WRITE "${WORK}/strict.yaml" "snapshots:\n"
