@@ -795,7 +795,7 @@ namespace
         }
         std::vector<errt::World> worlds;
         for (const auto &world : sweep.worlds)
-            worlds.push_back(errt::cli::loadWorld(world, 0.0, std::nullopt));
+            worlds.push_back(errt::cli::loadWorld(world, 0.0, std::nullopt, "--worlds"));
         for (const auto &o : tuned)
         {
             std::ostringstream text;

@@ -45,7 +45,7 @@ void errt::cli::loadMissionTuning(const std::string &nameOrFile, MissionOptions 
         {"max_failed_plans",
          [&](const YAML::Node &n) {
              o.maxFailedPlans = static_cast<unsigned int>(
-                 yamlInteger(s, "max_failed_plans", n, std::numeric_limits<unsigned int>::max()));
+                 yamlInteger(s, "max_failed_plans", n, std::numeric_limits<unsigned int>::max(), 1));
          }},
     };
     yamlParseMap(it->second, s, "mission", handlers);

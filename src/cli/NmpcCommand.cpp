@@ -3,6 +3,7 @@
 #include "CliError.h"
 #include "Commands.h"
 #include "NmpcConfig.h"
+#include "YamlFields.h"
 
 #include <errt/Exception.h>
 #include <errt/nmpc/NmpcSolver.h>
@@ -53,6 +54,7 @@ namespace
     /** Read a CSV with header x,y,z; blank lines and lines starting with '#' are skipped. */
     std::vector<Eigen::Vector3d> readPath(const std::string &file)
     {
+        errt::cli::rejectFolder(file);
         std::ifstream in(file);
         errt::cli::require(static_cast<bool>(in), "cannot read path file '" + file + "'");
         std::vector<Eigen::Vector3d> path;

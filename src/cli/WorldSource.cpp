@@ -23,7 +23,7 @@ namespace
 }  // namespace
 
 errt::World errt::cli::loadWorld(const std::string &source, double resolution,
-                                 const std::optional<Eigen::Vector3d> &start)
+                                 const std::optional<Eigen::Vector3d> &start, const std::string &flag)
 {
     try
     {
@@ -49,7 +49,7 @@ errt::World errt::cli::loadWorld(const std::string &source, double resolution,
             options.start = start;
             return MeshImporter::import(source, options);
         }
-        throw CliError("--world '" + source +
+        throw CliError(flag + " '" + source +
                        "': expected 'cave', an OctoMap file (.bt, .ot) or a mesh (.stl, .obj, .dae, .ply)");
     }
     catch (const errt::Exception &e)
