@@ -25,5 +25,6 @@ int main()
               << "coverage " << 100.0 * s.coverageFinal << " % of " << s.discoverableVoxels
               << " discoverable voxels, distance " << s.distance << " m, flight " << s.flightTime << " s, planning "
               << s.planningTime << " s in " << s.planningCalls << " calls\n";
-    return s.collisions == 0 ? 0 : 1;
+    // A collision, or an exception during the mission (outcome "error": its log and figures are still kept).
+    return s.collisions == 0 && s.outcome != errt::MissionSummary::Outcome::Error ? 0 : 1;
 }

@@ -80,8 +80,9 @@ namespace
         {
             if (low == -std::numeric_limits<double>::max())
                 return "a finite number";
-            if (low == std::numeric_limits<double>::denorm_min())
-                return std::string(zeroToo ? "0 (automatic) or " : "") + "a finite number > 0";
+            if (high == std::numeric_limits<double>::max())
+                return std::string(zeroToo ? "0 (automatic) or " : "") +
+                       "a finite number >= " + errt::detail::parameterText(low);
             return std::string(zeroToo ? "0 (automatic) or " : "") + "in [" + errt::detail::parameterText(low) + ", " +
                    errt::detail::parameterText(high) + "]";
         }
@@ -96,7 +97,7 @@ namespace
         using Kind = InheritedRange::Kind;
         constexpr double kWholeMax = 4294967295.0;
         if (name == "range")  // 0: RRT*'s automatic range (0.2 of the space's extent, whatever its size)
-            return {Kind::Real, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), true,
+            return {Kind::Real, errt::ExplorationParameters::kMinRange, std::numeric_limits<double>::max(), true,
                     "0.:0.01:1000."};
         if (name == "goal_bias")
             return {Kind::Real, 0.0, 1.0, false, "0.:.05:1."};
@@ -242,7 +243,7 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed
     declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");
     declareExplorationParam<double>("min_goal_distance", &P::minGoalDistance, "0.:0.1:1000.");
     // These replace RRT*'s properties of the same names: they read atomics only.
-    if (localSeed_ > 0)
+    if (localSeed_ >= 1 && localSeed_ <= 0xffffffffULL)
         exploration_.seed = localSeed_;
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(progressIterations_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostProgress_.load()); });
@@ -420,7 +421,7 @@ void errt::ERRT::warnIfWeightsDiffer() const
 void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
 {
     localSeed_ = seed;
-    if (seed > 0)  // the `seed` parameter's interval starts at 1
+    if (seed >= 1 && seed <= 0xffffffffULL)  // the `seed` parameter's interval; others are used, not reported
         exploration_.seed = seed;
     rng_.setLocalSeed(seed);
     SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed);
@@ -451,6 +452,20 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
 {
     const ompl::time::point start = ompl::time::now();
     resetResults();
+    // RRT*'s C++ setters take any value; params() refuses these, and so does solve(), before setup() (RRT*'s
+    // setup() would silently replace a negative range with the automatic one).
+    const double range = getRange(), goalBias = getGoalBias();
+    if (!std::isfinite(range) || (range != 0.0 && range < ExplorationParameters::kMinRange) ||
+        !(goalBias >= 0.0 && goalBias <= 1.0))
+    {
+        OMPL_ERROR(
+            "%s: range %g and goal bias %g: the range must be 0 (automatic) or a finite number >= %g, the "
+            "goal bias in [0, 1]",
+            getName().c_str(), range, goalBias, ExplorationParameters::kMinRange);
+        outcome_ = Outcome::InvalidSettings;
+        times_.total = secondsSince(start);
+        return ob::PlannerStatus::ABORT;
+    }
     checkValidity();
     const auto multi = std::dynamic_pointer_cast<MultiGoalRegion>(pdef_->getGoal());
     if (multi && multi->getGoalCount() == 0)
@@ -461,17 +476,6 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
         return ob::PlannerStatus::INVALID_GOAL;
     }
 
-    // RRT*'s C++ setters take any value; params() refuses these, and so does solve().
-    const double range = getRange(), goalBias = getGoalBias();
-    if (!std::isfinite(range) || range < 0.0 || !(goalBias >= 0.0 && goalBias <= 1.0))
-    {
-        OMPL_ERROR(
-            "%s: range %g and goal bias %g: the range must be 0 (automatic) or a finite number > 0, the goal "
-            "bias in [0, 1]",
-            getName().c_str(), range, goalBias);
-        times_.total = secondsSince(start);
-        return ob::PlannerStatus::ABORT;
-    }
     if (multi)
     {
         // RRT*'s focusing options keep the tree to what can improve its best solution, the path to the nearest goal:
@@ -491,6 +495,7 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
                 "%s: %s cannot be used with a MultiGoalRegion: it would focus the tree on the nearest goal and "
                 "stop growing it toward the others; turn it off",
                 getName().c_str(), focusing.c_str());
+            outcome_ = Outcome::InvalidSettings;
             times_.total = secondsSince(start);
             return ob::PlannerStatus::ABORT;
         }

@@ -974,7 +974,8 @@ namespace
                                " runs; they are in " + args.out + "/");
         if (!runError.empty())
             throw CliError(runError + "; the sweep ends there: " + std::to_string(table.rows.size()) + " of " +
-                           std::to_string(selected.size()) + " runs are in " + args.out + "/");
+                               std::to_string(selected.size()) + " runs are in " + args.out + "/",
+                           1);
         if (lateSignal != 0)
             throw CliError::stoppedBy(
                 lateSignal, std::string("stopped by ") + errt::cli::StopSignal::signalName(lateSignal) +

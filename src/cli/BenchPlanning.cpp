@@ -204,7 +204,7 @@ namespace
                                    throw CliError(yamlWhere(file, "bounds", n) + ": max must exceed min on every axis");
                            }}});
             for (const char *key : {"name", "file", "explored", "start", "bounds"})
-                require(given.count(key) == 1, "--index: " + file + ":" + line + ": the snapshot has no '" + key +
+                require(given.count(key) == 1, file + ":" + line + ": the snapshot has no '" + key +
                                                    "' (each needs name, file, explored, start, bounds)");
             return s;
         };

@@ -223,11 +223,13 @@ namespace
                             (summary.outcome == errt::MissionSummary::Outcome::Stopped
                                  ? "; the results so far are in "
                                  : " after the mission ended (" + std::string(errt::toString(summary.outcome)) +
+                                       (summary.outcome == errt::MissionSummary::Outcome::Error ? ": " + summary.message
+                                                                                                : std::string()) +
                                        "); its results are in ") +
                             out + "/");
         if (summary.outcome == errt::MissionSummary::Outcome::Error)
-            throw errt::cli::CliError("the mission ended in an error: " + summary.message +
-                                      "; the results so far are in " + out + "/");
+            throw errt::cli::CliError(
+                "the mission ended in an error: " + summary.message + "; the results so far are in " + out + "/", 1);
     }
 }  // namespace
 

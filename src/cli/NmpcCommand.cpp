@@ -121,6 +121,12 @@ namespace
         errt::cli::require(!args.json || config.options.printLevel == 0,
                            "--json: solver.print_level " + std::to_string(config.options.printLevel) +
                                " prints Ipopt's log on stdout, into the JSON; use print_level 0 with --json");
+        if (args.json)
+            for (const auto &[name, value] : config.options.ipoptOptions)
+                errt::cli::require(name.rfind("print_", 0) != 0 && name != "file_print_level",
+                                   "--json: solver.ipopt." + name + " (" + value +
+                                       ") is an Ipopt output option, whose output goes to stdout, into the JSON; "
+                                       "leave it out with --json");
         const std::vector<Eigen::Vector3d> path = readPath(args.path);
 
         try

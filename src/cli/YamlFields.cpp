@@ -100,14 +100,17 @@ std::string errt::cli::yamlText(const std::string &source, const std::string &ke
 std::string errt::cli::yamlKey(const std::string &source, const YAML::Node &key)
 {
     if (!key.IsScalar())
-        throw CliError(source + (key.Mark().is_null() ? "" : ":" + std::to_string(key.Mark().line + 1)) +
-                       ": a key must be plain text, not a list or a map");
+        throw CliError(source + (key.Mark().is_null() ? "" : ":" + std::to_string(key.Mark().line + 1)) + ": " +
+                       (key.IsNull() ? "an empty (null) key" : "a key must be plain text, not a list or a map"));
     return key.Scalar();
 }
 
 YAML::Node errt::cli::yamlLoadOneDocument(const std::string &path, const std::string &source)
 {
     std::vector<YAML::Node> documents = YAML::LoadAllFromFile(path);
+    // A '---' at the end starts an empty document: not a second configuration.
+    while (documents.size() > 1 && documents.back().IsNull())
+        documents.pop_back();
     if (documents.size() > 1)
         throw CliError(source + ": holds " + std::to_string(documents.size()) +
                        " YAML documents (separated by '---'); a configuration is one");
@@ -122,23 +125,23 @@ unsigned long long errt::cli::yamlInteger(const std::string &source, const std::
     // Decimal digits with an optional sign, as the command line reads them: yaml-cpp alone reads 010 as octal 8
     // and 0x10 as 16.
     const std::string &text = node.Scalar();
-    const std::size_t skip = !text.empty() && text[0] == '+' ? 1 : 0;
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
+    const bool negative = !text.empty() && text[0] == '-';
+    const std::size_t skip = !text.empty() && (text[0] == '+' || negative) ? 1 : 0;
+    unsigned long long magnitude = 0;
+    const auto [end, ec] = std::from_chars(text.data() + skip, text.data() + text.size(), magnitude);
     if (text.size() == skip || end != text.data() + text.size() || ec == std::errc::invalid_argument ||
-        (skip == 1 && text.size() > 1 && (text[1] == '-' || text[1] == '+')))
+        (skip == 1 && (text[1] == '-' || text[1] == '+')))
         throw CliError(yamlWhere(source, key, node) + ": expected an integer, got '" + text + "'");
-    if (ec == std::errc::result_out_of_range)
-        throw CliError(yamlWhere(source, key, node) + ": " + text + " is too " + (text[0] == '-' ? "small" : "large") +
-                       " (at most " + std::to_string(max) + ")");
-    // Only what the type can hold is checked here; the parameter's own range is checked where it is used.
-    if (value < 0 || static_cast<unsigned long long>(value) < min)
-        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() +
+    if (negative && magnitude != 0)
+        throw CliError(yamlWhere(source, key, node) + ": " + text +
                        " is too small; expected an integer >= " + std::to_string(min));
-    if (static_cast<unsigned long long>(value) > max)
-        throw CliError(yamlWhere(source, key, node) + ": " + node.Scalar() + " is too large (at most " +
-                       std::to_string(max) + ")");
-    return static_cast<unsigned long long>(value);
+    if (ec == std::errc::result_out_of_range || magnitude > max)
+        throw CliError(yamlWhere(source, key, node) + ": " + text + " is too large (at most " + std::to_string(max) +
+                       ")");
+    if (magnitude < min)
+        throw CliError(yamlWhere(source, key, node) + ": " + text +
+                       " is too small; expected an integer >= " + std::to_string(min));
+    return magnitude;
 }
 
 bool errt::cli::yamlBoolean(const std::string &source, const std::string &key, const YAML::Node &node)

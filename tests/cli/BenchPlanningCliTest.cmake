@@ -222,7 +222,7 @@ elseif(CASE STREQUAL "bad_input")
   # An entry without a field: its line and the field, not yaml-cpp's "invalid node".
   file(WRITE "${WORK}/idx.yaml" "snapshots:\n  - name: a\n    file: a.bt\n    start: [1, 1, 1]\n"
              "    bounds: [0, 0, 0, 2, 2, 2]\n")
-  run("--index: .*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
+  run("--index: /[^ ]*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
       --out "${WORK}/out")
   run("--runs: Value 0 not in range 1 to 1000000 " bench planning --runs 0 --out "${WORK}/out")
   # A snapshot's name names its log: one given twice lost a log, one with '/' wrote it elsewhere.

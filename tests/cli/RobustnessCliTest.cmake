@@ -247,6 +247,9 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   # Ipopt's log goes to stdout: not with --json, whose output it would break.
   run("--json: solver.print_level 5 prints Ipopt's log on stdout" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/mumps.yaml" --json)
+  file(WRITE "${WORK}/ipopt_print.yaml" "solver:\n  ipopt:\n    print_level: 5\n")
+  run("--json: solver.ipopt.print_level \\(5\\) is an Ipopt output option" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/ipopt_print.yaml" --json)
   run("--config: cannot read config file '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
   # A folder given as the file: named, not a C++ library message ("basic_filebuf::underflow ...").
   run("--config: '.*' is a folder, not a file" nmpc --path "${WORK}/line.csv" --config "${WORK}")

@@ -152,7 +152,7 @@ TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
         {"use_k_nearest", {"off", "on", "2", "-1", "nan", "abc", ""}},
         {"delay_collision_checking", {"off", "2", ""}},
         {"goal_bias", {"nan", "inf", "-0.1", "1.5", "abc", "0.5x", "1e400"}},
-        {"range", {"nan", "-1", "inf", "-0.005", "abc"}},
+        {"range", {"nan", "-1", "inf", "-0.005", "1e-12", "abc"}},
         {"rewire_factor", {"0.5", "nan", "101"}},
         {"prune_threshold", {"-3", "nan", "1.01"}},
         {"number_sampling_attempts", {"-1", "0", "1.5", "4294967296", "abc"}},
@@ -171,7 +171,7 @@ TEST(ERRTParameters, RRTstarsOwnParametersAreReadStrictly)
     }
     EXPECT_NE(capture.text().find("ERRT: parameter 'goal_bias' is 1.5; it must be in [0, 1]"), std::string::npos)
         << capture.text();
-    EXPECT_NE(capture.text().find("parameter 'range' is -1; it must be 0 (automatic) or a finite number > 0"),
+    EXPECT_NE(capture.text().find("parameter 'range' is -1; it must be 0 (automatic) or a finite number >= 1e-09"),
               std::string::npos)
         << capture.text();
     EXPECT_NE(capture.text().find("parameter 'use_k_nearest': 'off' is not 0, 1, true or false (t, f, in any case)"),
@@ -314,20 +314,26 @@ TEST(ERRTParameters, TheSeedParameterIsThePlannersOwnSeed)
 {
     // It reported 1 while the planner drew from a seed of OMPL's sequence, and a copy of the parameters into another
     // planner then seeded that one differently.
-    errt::ERRT planner(space3());
-    const std::string drawn = planner.params()["seed"].getValue();
-    EXPECT_EQ(planner.getExplorationParameters().seed, std::stoull(drawn));
+    SeedVisibleERRT planner(space3());
+    EXPECT_EQ(std::to_string(planner.localSeed()), planner.params()["seed"].getValue());
+    EXPECT_EQ(planner.getExplorationParameters().seed, planner.localSeed());
     planner.setLocalSeed(42);
     EXPECT_EQ(planner.params()["seed"].getValue(), "42");
     EXPECT_EQ(planner.getExplorationParameters().seed, 42u);
 
     // setExplorationParameters() seeds the planner as params() does: a copy of one planner's parameters has its seed.
-    errt::ERRT copy(space3());
+    SeedVisibleERRT copy(space3());
+    ASSERT_NE(copy.localSeed(), 42u);
     copy.setExplorationParameters(planner.getExplorationParameters());
+    EXPECT_EQ(copy.localSeed(), 42u);
     EXPECT_EQ(copy.params()["seed"].getValue(), "42");
     std::map<std::string, std::string> values;
     planner.params().getParams(values);
-    errt::ERRT viaParams(space3());
+    SeedVisibleERRT viaParams(space3());
     EXPECT_TRUE(viaParams.params().setParams(values));
+    EXPECT_EQ(viaParams.localSeed(), 42u);
+    // A seed outside the parameter's interval is used, and the parameter keeps the last one it could report.
+    viaParams.setLocalSeed(5000000000u);
     EXPECT_EQ(viaParams.params()["seed"].getValue(), "42");
+    EXPECT_NO_THROW(viaParams.setExplorationParameters(viaParams.getExplorationParameters()));
 }

@@ -605,6 +605,7 @@ TEST(ERRTMultiGoal, RRTstarsFocusingOptionsAreRefusedWithManyGoals)
         EXPECT_NE(capture.text().find(std::string(name) + " cannot be used with a MultiGoalRegion"), std::string::npos)
             << capture.text();
         EXPECT_FALSE(map.pdef->hasSolution()) << name;
+        EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::InvalidSettings) << name;
         ((*planner).*set)(false);
         planner->clear();
         EXPECT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << name;
@@ -631,9 +632,19 @@ TEST(ERRTMultiGoal, BadValuesFromRRTstarsSettersAreRefusedBySolve)
         planner->setGoalBias(goalBias);
         errt::test::OmplLogCapture capture;
         EXPECT_EQ(planner->ob::Planner::solve(10.0), ob::PlannerStatus::ABORT) << range << " " << goalBias;
-        EXPECT_NE(
-            capture.text().find("the range must be 0 (automatic) or a finite number > 0, the goal bias in [0, 1]"),
-            std::string::npos)
+        EXPECT_NE(capture.text().find("the range must be 0 (automatic) or a finite number >= 1e-09, the goal bias in "
+                                      "[0, 1]"),
+                  std::string::npos)
             << capture.text();
+        EXPECT_EQ(planner->getOutcome(), errt::ERRT::Outcome::InvalidSettings);
     }
+    // Before setup() too (RRT*'s setup() replaced a negative range with its automatic one).
+    Map map;
+    map.addDefaultGoals();
+    auto fresh = std::make_shared<errt::ERRT>(map.si);
+    fresh->setProblemDefinition(map.pdef);
+    fresh->setRange(-3.0);
+    errt::test::OmplLogCapture capture;
+    EXPECT_EQ(fresh->ob::Planner::solve(10.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(fresh->getRange(), -3.0);
 }

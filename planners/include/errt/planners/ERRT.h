@@ -33,13 +33,13 @@ namespace errt
      * `goal_radius`, `interpolation_spacing`, `seed`, `pruning`, `local_box`, `local_box_half_extent`,
      * `min_goal_distance`) with its validation interval as range suggestion. RRT*'s own parameters (`range`,
      * `goal_bias`, `rewire_factor`, `use_k_nearest`, ...) are read as strictly, with their accepted intervals as
-     * range suggestions (`range`: 0, RRT*'s automatic range, or any finite number > 0; docs/planner.md). The tree
-     * uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration evaluation, which is
-     * built outside the planner (errt::ExplorationProblem fills them with setExplorationParameters() and
-     * builds goals, sensor, NMPC and evaluator from the same struct), and are held here so that one object
-     * carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Three of them act on
-     * the planner itself as well: `seed` is the planner's own seed (setLocalSeed(); set through params() or
-     * setExplorationParameters() it seeds the planner, and it reports the seed in use), `pruning` switches the
+     * range suggestions (`range`: 0, RRT*'s automatic range, or any finite number >= ExplorationParameters::kMinRange;
+     * docs/planner.md). The tree uses `iter`, `range` and `interpolation_spacing`; the others configure the exploration
+     * evaluation, which is built outside the planner (errt::ExplorationProblem fills them with
+     * setExplorationParameters() and builds goals, sensor, NMPC and evaluator from the same struct), and are held here
+     * so that one object carries the whole configuration of a call (Planner::params(), ompl::tools::Benchmark). Three
+     * of them act on the planner itself as well: `seed` is the planner's own seed (setLocalSeed(); set through params()
+     * or setExplorationParameters() it seeds the planner, and it reports the seed in use), `pruning` switches the
      * lower-bound pruning of the objective-driven evaluation, and when the problem's objective is an
      * errt::ExplorationObjective whose weights differ from `K_d`, `K_nu`, `K_a`, solve() warns (the objective's weights
      * rank the candidates). Setting a value outside its interval through params() fails (setParam() returns false, a
@@ -61,14 +61,15 @@ namespace errt
         /** @brief What the last solve() ended with. */
         enum class Outcome
         {
-            None,           ///< solve() has not run since construction or clear()
-            InvalidStart,   ///< no valid start state (PlannerStatus::INVALID_START)
-            NoGoals,        ///< the MultiGoalRegion holds no goal (PlannerStatus::INVALID_GOAL): nothing to explore
-            NoGoalReached,  ///< goals exist, none reached or all excluded by the evaluator
-                            ///< (APPROXIMATE_SOLUTION/TIMEOUT)
-            Interrupted,    ///< goals were reached, but the termination condition fired before any of them
-                            ///< could be evaluated to a cost (TIMEOUT)
-            Selected        ///< a candidate was selected / an exact solution was found (EXACT_SOLUTION)
+            None,            ///< solve() has not run since construction or clear()
+            InvalidStart,    ///< no valid start state (PlannerStatus::INVALID_START)
+            NoGoals,         ///< the MultiGoalRegion holds no goal (PlannerStatus::INVALID_GOAL): nothing to explore
+            NoGoalReached,   ///< goals exist, none reached or all excluded by the evaluator
+                             ///< (APPROXIMATE_SOLUTION/TIMEOUT)
+            Interrupted,     ///< goals were reached, but the termination condition fired before any of them
+                             ///< could be evaluated to a cost (TIMEOUT)
+            Selected,        ///< a candidate was selected / an exact solution was found (EXACT_SOLUTION)
+            InvalidSettings  ///< settings solve() refuses (PlannerStatus::ABORT, with an error naming them)
         };
 
         /** @brief Wall-clock seconds spent in each stage of the last solve(). */

@@ -38,12 +38,14 @@ namespace errt
         Eigen::Vector3d qDu{2.0, 2.0, 2.0};  ///< Q_du: diagonal of the input-rate weight, each in [0, 1e6]
         /** @brief The largest `iter` (1e8). */
         static constexpr unsigned int kMaxIterations = 100000000;
-        unsigned int iter{1500};            ///< iter: tree iterations, [1, kMaxIterations]
-        double gRes{0.0};                   ///< g_res: grid resolution [m], [0, 10]; 0 = the octree's own
-        unsigned int nP{50};                ///< n_p: NMPC horizon, [1, 1000]
-        double robotRadius{0.4};            ///< robot_radius: robot sphere radius [m], [0.01, 10]
-        double range{1.5};                  ///< range: tree extension length [m], [0.01, 1000] (RRT*'s `range`)
-        double goalRadius{0.5};             ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
+        unsigned int iter{1500};  ///< iter: tree iterations, [1, kMaxIterations]
+        double gRes{0.0};         ///< g_res: grid resolution [m], [0, 10]; 0 = the octree's own
+        unsigned int nP{50};      ///< n_p: NMPC horizon, [1, 1000]
+        double robotRadius{0.4};  ///< robot_radius: robot sphere radius [m], [0.01, 10]
+        /** @brief Least `range` (RRT*'s setup() replaces a range below the machine epsilon by its automatic one). */
+        static constexpr double kMinRange = 1e-9;
+        double range{1.5};       ///< range: tree extension length [m], finite and >= kMinRange (RRT*'s `range`)
+        double goalRadius{0.5};  ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
         double interpolationSpacing{0.75};  ///< interpolation_spacing: path point spacing [m], [0.01, 100]
         std::uint64_t seed{1};              ///< seed: seed of goals and tree, [1, 2^32 - 1]
         bool pruning{true};                 ///< pruning: exact lower-bound pruning of NMPC solves
