@@ -39,6 +39,21 @@ namespace
         o.timeLimit = 600.0;
         return o;
     }
+
+    /** @p part, a mission cut short after @p plans plans, is @p whole up to there (trajectory, plan times). */
+    void expectTheSameMissionUpTo(const errt::ExplorationMission &part, const errt::ExplorationMission &whole,
+                                  std::size_t plans, double missionTime)
+    {
+        const auto &a = part.log().trajectory, &b = whole.log().trajectory;
+        ASSERT_GE(a.size(), 2u);
+        ASSERT_LE(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i)
+            ASSERT_EQ(a[i].position, b[i].position) << "trajectory sample " << i;
+        ASSERT_EQ(part.log().plans.size(), plans);
+        for (std::size_t i = 0; i < plans; ++i)
+            EXPECT_EQ(part.log().plans[i].time, whole.log().plans[i].time);
+        EXPECT_EQ(part.log().coverage.back().time, missionTime);
+    }
 }  // namespace
 
 TEST(ExplorationMission, ExploresTwoRoomsCompletely)
@@ -207,14 +222,7 @@ TEST(ExplorationMission, AStopRequestEndsTheMissionWithWhatItHasSoFar)
     EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
     // Asked before every control step (and planning call) so far.
     EXPECT_GE(static_cast<double>(asked), s.flightTime / fastOptions().controlPeriod);
-    const auto &a = mission.log().trajectory, &b = full.log().trajectory;
-    ASSERT_GE(a.size(), 2u);
-    ASSERT_LE(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-        ASSERT_EQ(a[i].position, b[i].position) << "trajectory sample " << i;
-    for (std::size_t i = 0; i < 3; ++i)
-        EXPECT_EQ(mission.log().plans[i].time, full.log().plans[i].time);
-    EXPECT_EQ(mission.log().coverage.back().time, s.missionTime);
+    expectTheSameMissionUpTo(mission, full, 3, s.missionTime);
 
     // Stopped before anything: the start's figures, no plan.
     errt::ExplorationMission at(twoRooms(), fastOptions());
@@ -252,14 +260,7 @@ TEST(ExplorationMission, AnExceptionEndsTheMissionAsAnErrorWithWhatItHasSoFar)
     EXPECT_NEAR(s.missionTime, s.flightTime + s.chargedPlanningTime, 1e-9);
     EXPECT_GT(s.planningTimeMax, 0.0);  // the figures are those of a finished mission
     EXPECT_LE(s.planningTimeP50, s.planningTimeMax);
-    const auto &a = mission.log().trajectory, &b = full.log().trajectory;
-    ASSERT_GE(a.size(), 1u);
-    ASSERT_LE(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-        ASSERT_EQ(a[i].position, b[i].position) << "trajectory sample " << i;
-    for (std::size_t i = 0; i < 3; ++i)
-        EXPECT_EQ(mission.log().plans[i].time, full.log().plans[i].time);
-    EXPECT_EQ(mission.log().coverage.back().time, s.missionTime);
+    expectTheSameMissionUpTo(mission, full, 3, s.missionTime);
     EXPECT_EQ(mission.discovery().knownCount(), s.knownVoxels);
 
     // The next run starts afresh and ends as the whole mission does.
