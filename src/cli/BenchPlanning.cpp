@@ -148,7 +148,7 @@ namespace
         try
         {
             rejectFolder(file);
-            root = yamlLoadOneDocument(file, file);
+            root = YAML::LoadFile(file);
         }
         catch (const CliError &e)
         {

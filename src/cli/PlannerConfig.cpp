@@ -133,7 +133,7 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
         {
             source = nameOrFile;
             rejectFolder(nameOrFile);
-            node = yamlLoadOneDocument(nameOrFile, nameOrFile);
+            node = YAML::LoadFile(nameOrFile);
         }
     }
     catch (const YAML::BadFile &)

@@ -105,18 +105,6 @@ std::string errt::cli::yamlKey(const std::string &source, const YAML::Node &key)
     return key.Scalar();
 }
 
-YAML::Node errt::cli::yamlLoadOneDocument(const std::string &path, const std::string &source)
-{
-    std::vector<YAML::Node> documents = YAML::LoadAllFromFile(path);
-    // A '---' at the end starts an empty document: not a second configuration.
-    while (documents.size() > 1 && documents.back().IsNull())
-        documents.pop_back();
-    if (documents.size() > 1)
-        throw CliError(source + ": holds " + std::to_string(documents.size()) +
-                       " YAML documents (separated by '---'); a configuration is one");
-    return documents.empty() ? YAML::Node() : documents.front();
-}
-
 unsigned long long errt::cli::yamlInteger(const std::string &source, const std::string &key, const YAML::Node &node,
                                           unsigned long long max, unsigned long long min)
 {
@@ -292,7 +280,7 @@ YAML::Node errt::cli::yamlLoadFile(const std::string &path)
     rejectFolder(path);
     try
     {
-        return yamlLoadOneDocument(path, path);
+        return YAML::LoadFile(path);
     }
     catch (const CliError &)
     {

@@ -16,11 +16,6 @@ namespace errt::cli
     std::string yamlWhere(const std::string &source, const std::string &key, const YAML::Node &node);
     /** @brief The text of map key @p key; CliError when it is not plain text (a list or map used as a key). */
     std::string yamlKey(const std::string &source, const YAML::Node &key);
-    /**
-     * @brief The one document of the YAML file @p path (YAML::LoadFile reads the first of several and drops the
-     * rest). @throws CliError for a file of several documents; YAML::Exception as YAML::LoadFile.
-     */
-    YAML::Node yamlLoadOneDocument(const std::string &path, const std::string &source);
     /** @brief "SOURCE:LINE: key 'KEY' is unknown (did you mean 'K'?); known keys: ..." for an unknown @p key. */
     std::string yamlUnknownKey(const std::string &source, const std::string &key, const YAML::Node &node,
                                const std::vector<std::string> &known);

@@ -165,13 +165,10 @@ elseif(CASE STREQUAL "config_wrong_type")
   if(NOT goals EQUAL 10)
     message(FATAL_ERROR "n_goal: 010 gave ${goals} candidates, expected 10")
   endif()
-  # A list as a key, and a second document, were a yaml-cpp message without the file, and silently ignored.
+  # A list as a key was a yaml-cpp message without the file.
   config(complex_key.yaml "? [a, b]" ": 1")
   run("--config: complex_key.yaml:2: a key must be plain text, not a list or a map"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config complex_key.yaml)
-  config(two_documents.yaml "K_d: 1" "---" "K_d: 2")
-  run("--config: two_documents.yaml: holds 2 YAML documents"
-      plan --map "${MAP}" --start 10.5 17.5 1.5 --config two_documents.yaml)
   file(MAKE_DIRECTORY "${WORK}/folder.yaml")
   run("--config: '.*folder.yaml' is a folder, not a file" plan --map "${MAP}" --start 10.5 17.5 1.5
       --config "${WORK}/folder.yaml")
