@@ -329,12 +329,13 @@ TEST(NmpcSolver, SetOptionsIsAllOrNothingAndForgetsExtraIpoptOptions)
     EXPECT_EQ(after.status, reference.status);
     EXPECT_EQ(after.iterations, reference.iterations);
 
-    // An extra Ipopt option applies while it is given, and is gone once it is left out.
+    // An extra Ipopt option applies while it is given, and is gone once it is left out. (max_iter, given after the
+    // solver's own; max_cpu_time 1e-9 was not always exceeded: a solve can take less than the CPU clock's tick.)
     errt::NmpcOptions limited;
-    limited.ipoptOptions["max_cpu_time"] = "1e-9";
+    limited.ipoptOptions["max_iter"] = "1";
     solver.setOptions(limited);
     solver.clearWarmStart();
-    EXPECT_EQ(solver.solve(path, x0).status, errt::NmpcSummary::Status::TimeLimit);
+    EXPECT_EQ(solver.solve(path, x0).status, errt::NmpcSummary::Status::IterationLimit);
     solver.setOptions(errt::NmpcOptions());
     solver.clearWarmStart();
     EXPECT_EQ(solver.solve(path, x0).iterations, reference.iterations);
