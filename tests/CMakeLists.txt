@@ -85,7 +85,8 @@ errt_add_test(test_baselines
 target_compile_definitions(test_baselines PRIVATE ERRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # `errt plan` end to end on the shipped partial cave map (tests/cli/PlanCliTest.cmake).
 foreach(case json rrtstar baselines missing_map start_outside start_unknown config_preset config_file config_unknown_key
-             config_out_of_range config_wrong_type config_duplicate_key map_dependent_errors)
+             config_out_of_range config_wrong_type config_duplicate_key config_one_document
+             map_dependent_errors)
   add_test(NAME cli_plan_${case}
     COMMAND ${CMAKE_COMMAND} -DERRT=$<TARGET_FILE:errt_cli> -DMAP=${CMAKE_CURRENT_SOURCE_DIR}/data/cave1_known30.bt
             -DCASE=${case} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_plan_${case}
@@ -123,8 +124,9 @@ endforeach()
 # internal order statistics (tests/unit/common).
 set(ERRT_CLI_DIR ${PROJECT_SOURCE_DIR}/src/cli)
 errt_add_test(test_cli_config unit/cli/TuningFileTest.cpp unit/cli/StopSignalTest.cpp unit/common/OrderStatisticsTest.cpp
-  ${ERRT_CLI_DIR}/PlannerConfig.cpp ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/MissionConfig.cpp
-  ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/StopSignal.cpp ${ERRT_CLI_DIR}/OutputFiles.cpp)
+  ${ERRT_CLI_DIR}/PlannerConfig.cpp ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/TextFile.cpp
+  ${ERRT_CLI_DIR}/MissionConfig.cpp ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/StopSignal.cpp
+  ${ERRT_CLI_DIR}/OutputFiles.cpp)
 target_include_directories(test_cli_config PRIVATE ${ERRT_CLI_DIR} ${PROJECT_SOURCE_DIR}/src
   ${PROJECT_BINARY_DIR}/src/cli/generated)
 target_link_libraries(test_cli_config PRIVATE yaml-cpp)

@@ -243,8 +243,7 @@ errt::ERRT::ERRT(const ob::SpaceInformationPtr &si) : og::RRTstar(si), localSeed
     declareVectorParam("local_box_half_extent", &P::localBoxHalfExtent, "0.1:0.1:10000.");
     declareExplorationParam<double>("min_goal_distance", &P::minGoalDistance, "0.:0.1:1000.");
     // These replace RRT*'s properties of the same names: they read atomics only.
-    if (localSeed_ >= 1 && localSeed_ <= 0xffffffffULL)
-        exploration_.seed = localSeed_;
+    reportSeedIfInInterval(localSeed_);
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(progressIterations_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostProgress_.load()); });
     addPlannerProgressProperty("goals reached INTEGER", [this] { return std::to_string(goalsReached_.load()); });
@@ -418,11 +417,16 @@ void errt::ERRT::warnIfWeightsDiffer() const
         p.kD, p.kNu, p.kA);
 }
 
+void errt::ERRT::reportSeedIfInInterval(std::uint_fast32_t seed)
+{
+    if (seed >= 1 && seed <= 0xffffffffULL)  // the `seed` parameter's interval; others are used, not reported
+        exploration_.seed = seed;
+}
+
 void errt::ERRT::setLocalSeed(std::uint_fast32_t seed)
 {
     localSeed_ = seed;
-    if (seed >= 1 && seed <= 0xffffffffULL)  // the `seed` parameter's interval; others are used, not reported
-        exploration_.seed = seed;
+    reportSeedIfInInterval(seed);
     rng_.setLocalSeed(seed);
     SeededNearestNeighborsGNAT<Motion *>::reseed(nn_, seed);
 }
@@ -455,13 +459,12 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
     // RRT*'s C++ setters take any value; params() refuses these, and so does solve(), before setup() (RRT*'s
     // setup() would silently replace a negative range with the automatic one).
     const double range = getRange(), goalBias = getGoalBias();
-    if (!std::isfinite(range) || (range != 0.0 && range < ExplorationParameters::kMinRange) ||
-        !(goalBias >= 0.0 && goalBias <= 1.0))
+    const InheritedRange rangeInterval = inheritedRange("range", ""),
+                         goalBiasInterval = inheritedRange("goal_bias", "");
+    if (!rangeInterval.accepts(range) || !goalBiasInterval.accepts(goalBias))
     {
-        OMPL_ERROR(
-            "%s: range %g and goal bias %g: the range must be 0 (automatic) or a finite number >= %g, the "
-            "goal bias in [0, 1]",
-            getName().c_str(), range, goalBias, ExplorationParameters::kMinRange);
+        OMPL_ERROR("%s: range %g and goal bias %g: the range must be %s, the goal bias %s", getName().c_str(), range,
+                   goalBias, rangeInterval.interval().c_str(), goalBiasInterval.interval().c_str());
         outcome_ = Outcome::InvalidSettings;
         times_.total = secondsSince(start);
         return ob::PlannerStatus::ABORT;

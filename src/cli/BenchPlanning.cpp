@@ -147,16 +147,11 @@ namespace
         YAML::Node root;
         try
         {
-            rejectFolder(file);
-            root = YAML::LoadFile(file);
+            root = yamlLoadFile(file);
         }
         catch (const CliError &e)
         {
             throw CliError(std::string("--index: ") + e.what());
-        }
-        catch (const std::exception &e)  // YAML errors, and read errors (e.g. a device)
-        {
-            throw CliError("--index: cannot read '" + file + "': " + e.what());
         }
         std::vector<Snapshot> out;
         std::vector<std::string> lines;  // of each snapshot's entry

@@ -3,7 +3,7 @@
 #include "CliError.h"
 #include "Commands.h"
 #include "NmpcConfig.h"
-#include "YamlFields.h"
+#include "TextFile.h"
 
 #include <errt/Exception.h>
 #include <errt/nmpc/NmpcSolver.h>
@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cctype>
 #include <iomanip>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -54,9 +53,7 @@ namespace
     /** Read a CSV with header x,y,z; blank lines and lines starting with '#' are skipped. */
     std::vector<Eigen::Vector3d> readPath(const std::string &file)
     {
-        errt::cli::rejectFolder(file);
-        std::ifstream in(file);
-        errt::cli::require(static_cast<bool>(in), "cannot read path file '" + file + "'");
+        std::istringstream in(errt::cli::readTextFile(file, "a path"));
         std::vector<Eigen::Vector3d> path;
         std::string line;
         int lineNumber = 0;

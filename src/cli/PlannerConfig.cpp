@@ -120,39 +120,10 @@ std::map<std::string, YAML::Node> errt::cli::loadPlannerConfig(const std::string
     const std::map<std::string, const char *> presets{{"greedy", presets::kGreedy},
                                                       {"conservative", presets::kConservative}};
     const auto preset = presets.find(nameOrFile);
-    YAML::Node node;
-    std::string source;
-    try
-    {
-        if (preset != presets.end())
-        {
-            source = "preset '" + nameOrFile + "'";
-            node = YAML::Load(preset->second);
-        }
-        else
-        {
-            source = nameOrFile;
-            rejectFolder(nameOrFile);
-            node = YAML::LoadFile(nameOrFile);
-        }
-    }
-    catch (const YAML::BadFile &)
-    {
-        throw CliError("cannot read config file '" + nameOrFile + "' (and it is not a preset: greedy, conservative)");
-    }
-    catch (const YAML::Exception &e)
-    {
-        throw CliError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-    }
-    catch (const CliError &)
-    {
-        throw;
-    }
-    catch (const std::exception &e)  // a read error (e.g. a device)
-    {
-        throw CliError("cannot read '" + nameOrFile + "': " + e.what());
-    }
-    return parsePlannerConfig(node, source, parameters, sections);
+    if (preset != presets.end())
+        return parsePlannerConfig(YAML::Load(preset->second), "preset '" + nameOrFile + "'", parameters, sections);
+    return parsePlannerConfig(yamlLoadFile(nameOrFile, " (and it is not a preset: greedy, conservative)"), nameOrFile,
+                              parameters, sections);
 }
 
 void errt::cli::writePlannerConfig(std::ostream &out, const ExplorationProblem::Parameters &parameters, bool withSeed)

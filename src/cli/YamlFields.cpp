@@ -1,6 +1,9 @@
 #include "YamlFields.h"
 
 #include "CliError.h"
+#include "TextFile.h"
+
+#include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,6 +20,43 @@ namespace
     {
         std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
         return s;
+    }
+
+    /** Receives a document's parse events and keeps where the document starts. */
+    class DocumentStart : public YAML::EventHandler
+    {
+    public:
+        YAML::Mark mark;
+
+        void OnDocumentStart(const YAML::Mark &m) override { mark = m; }
+        void OnDocumentEnd() override {}
+        void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+        void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+        void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
+        void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                             YAML::EmitterStyle::value) override
+        {
+        }
+        void OnSequenceEnd() override {}
+        void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+        void OnMapEnd() override {}
+    };
+
+    /**
+     * A CliError when @p text holds a second YAML document (YAML::Load reads the first only). The parser is asked
+     * for two documents, never more: yaml-cpp 0.7's YAML::LoadAll loops without end on some malformed input, where
+     * each call returns an empty document without consuming anything.
+     */
+    void rejectSecondDocument(const std::string &text, const std::string &path)
+    {
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        DocumentStart first, second;
+        if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second))
+            return;
+        throw errt::cli::CliError(path + ":" + std::to_string(second.mark.line + 1) +
+                                  ": a second YAML document starts here; the file must hold one (only the first "
+                                  "would be read)");
     }
 
     /** Levenshtein distance, case-insensitive. */
@@ -275,27 +315,17 @@ void errt::cli::rejectFolder(const std::string &path)
         throw CliError("'" + path + "' is a folder, not a file");
 }
 
-YAML::Node errt::cli::yamlLoadFile(const std::string &path)
+YAML::Node errt::cli::yamlLoadFile(const std::string &path, const std::string &unreadableHint)
 {
-    rejectFolder(path);
+    const std::string text = readTextFile(path, "a configuration", unreadableHint);
     try
     {
-        return YAML::LoadFile(path);
-    }
-    catch (const CliError &)
-    {
-        throw;
-    }
-    catch (const YAML::BadFile &)
-    {
-        throw CliError("cannot read config file '" + path + "'");
+        YAML::Node node = YAML::Load(text);
+        rejectSecondDocument(text, path);
+        return node;
     }
     catch (const YAML::Exception &e)
     {
         throw CliError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-    }
-    catch (const std::exception &e)  // a read error (e.g. a device)
-    {
-        throw CliError("cannot read '" + path + "': " + e.what());
     }
 }

@@ -190,8 +190,8 @@ elseif(CASE STREQUAL "unknown_planner")
     message(FATAL_ERROR "a bad planner list still created the output folder")
   endif()
 elseif(CASE STREQUAL "bad_tuning")
-  run(".*no_such_tuning" bench exploration --worlds "${DATA}/two_rooms.bt" --tunings greedy,no_such_tuning
-      --out "${WORK}/x")
+  run("--tunings: cannot read 'no_such_tuning' \\(and it is not a preset" bench exploration
+      --worlds "${DATA}/two_rooms.bt" --tunings greedy,no_such_tuning --out "${WORK}/x")
   # A tuning that a mission of the sweep refuses (g_res no multiple of the world's resolution) fails before the
   # first run, not at its own first run after the others.
   file(READ "${DATA}/mission_fast.yaml" fast)

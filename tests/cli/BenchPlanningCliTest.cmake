@@ -120,7 +120,7 @@ if(CASE STREQUAL "log")
   # tolerance once added points and made them differ by 5 on cave30).
   find_program(PYTHON3 python3 REQUIRED)
   execute_process(COMMAND "${PYTHON3}" -c [=[
-import sys
+import math, sys
 lines = open(sys.argv[1]).read().split('\n')
 i = lines.index('geometric_ERRT')
 while not lines[i].endswith('properties for each run'):
@@ -132,7 +132,7 @@ for r in range(runs):
     values = [v.strip() for v in lines[i + 2 + m + r].split(';')]
     best = float(values[names.index('best cost REAL')])
     total = float(values[names.index('total cost REAL')])
-    if abs(best - total) > 1e-6 * max(1.0, abs(best)):
+    if not (math.isfinite(best) and math.isfinite(total)) or abs(best - total) > 1e-6 * max(1.0, abs(best)):
         sys.exit('run %d: best cost %r, scored total cost %r' % (r, best, total))
 print('ok', runs)
 ]=] "${log}" RESULT_VARIABLE rc OUTPUT_VARIABLE checked ERROR_VARIABLE why)
@@ -187,7 +187,7 @@ elseif(CASE STREQUAL "deterministic")
   # same three times (once every run replayed the first).
   find_program(PYTHON3 python3 REQUIRED)
   execute_process(COMMAND "${PYTHON3}" -c [=[
-import sys
+import math, sys
 lines = open(sys.argv[1]).read().split('\n')
 for planner in ('geometric_ERRT', 'geometric_RRTstar'):
     i = lines.index(planner)

@@ -153,7 +153,7 @@ elseif(CASE STREQUAL "config_wrong_type")
   config(list.yaml "Q_du: [1, 2]")
   run("--config: list.yaml:2: key 'Q_du': expected a list of 3 numbers or one number"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)
-  run("--config: cannot read config file 'nosuch' \\(and it is not a preset"
+  run("--config: cannot read 'nosuch' \\(and it is not a preset"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config nosuch)
   # Integers are decimal, as on the command line (yaml-cpp alone read 010 as 8 and 0x10 as 16).
   config(hex.yaml "seed: 0x10")
@@ -180,6 +180,22 @@ elseif(CASE STREQUAL "config_duplicate_key")
   config(duplicate.yaml "K_nu: 1" "K_d: 2" "K_nu: 7")
   run("--config: duplicate.yaml:4: key 'K_nu' is given twice \\(first at line 2\\)"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config duplicate.yaml)
+elseif(CASE STREQUAL "config_one_document")
+  # yaml-cpp reads a file's first document only; a second one must not be silently dropped.
+  config(two.yaml "K_d: 1" "---" "K_d: 2")
+  run("--config: .*two.yaml:3: a second YAML document starts here; the file must hold one"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config two.yaml)
+  run("--tuning: .*two.yaml:3: a second YAML document starts here" explore --world "${MAP}" --start 10.5 17.5 1.5
+      --tuning "${WORK}/two.yaml")
+  file(WRITE "${WORK}/line.csv" "x,y,z\n0,0,1\n1,0,1\n")
+  run("--config: .*two.yaml:3: a second YAML document starts here" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/two.yaml")
+  # A document end marker is not a second document.
+  config(ended.yaml "iter: 50" "...")
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config ended.yaml --json)
+  # A file that never ends is refused after 16 MiB.
+  run("--config: '/dev/zero' is larger than 16 MiB; it cannot be a configuration"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config /dev/zero)
 elseif(CASE STREQUAL "map_dependent_errors")
   # Valid on their own, wrong for this map: exit 2 and one line naming what is wrong, never an overflow or a hang.
   config(grid.yaml "g_res: 1.5")

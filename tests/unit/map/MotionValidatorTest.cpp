@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ob = ompl::base;
 
 namespace
@@ -60,9 +62,14 @@ TEST(VoxelMotionValidator, MotionGrazingACorner)
     const double hit = 0.39 * std::sqrt(2.0), miss = 0.41 * std::sqrt(2.0);
     EXPECT_FALSE(f.check({1.0, 7.0 - hit, 1.5}, {7.0 - hit, 1.0, 1.5}));
     EXPECT_TRUE(f.check({1.0, 7.0 - miss, 1.5}, {7.0 - miss, 1.0, 1.5}));
-    // Over the top corner (4, 4, 2): a motion in the plane z = 2 + 0.39 clears nothing, + 0.41 clears.
-    EXPECT_FALSE(f.check({4.5, 0.6, 2.39}, {4.5, 7.4, 2.39}));
-    EXPECT_TRUE(f.check({4.5, 0.6, 2.41}, {4.5, 7.4, 2.41}));
+    // Past the top corner (4, 4, 2): the line x + y = 8 - c in the plane z = 2 + c / sqrt(2) is nearest to the
+    // voxel at that corner, at distance c (c / sqrt(2) across and as much above).
+    const auto pastTheCorner = [&](double c) {
+        const double z = 2.0 + c / std::sqrt(2.0);
+        return f.check({1.0, 7.0 - c, z}, {7.0 - c, 1.0, z});
+    };
+    EXPECT_FALSE(pastTheCorner(0.39));
+    EXPECT_TRUE(pastTheCorner(0.41));
     EXPECT_EQ(f.mv->getValidMotionCount(), 2u);
     EXPECT_EQ(f.mv->getInvalidMotionCount(), 2u);
 }

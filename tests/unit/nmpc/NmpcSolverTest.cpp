@@ -680,9 +680,10 @@ TEST(NmpcSolver, ChangedIpoptOptionsTakeEffectOnASolverThatHasSolved)
     EXPECT_EQ(after.actuationCost, expected.actuationCost);
     EXPECT_NE(before.iterations == after.iterations && before.actuationCost == after.actuationCost, true)
         << "the two barrier updates should differ on this path";
-    // An extra Ipopt option likewise.
-    errt::NmpcOptions scaled = monotone;
-    scaled.ipoptOptions["nlp_scaling_method"] = "none";
+    // An extra Ipopt option likewise: the adaptive barrier's oracle, which Ipopt also fixes when it builds its
+    // algorithm (the only change; nlp_scaling_method none had no effect on this well-scaled problem).
+    errt::NmpcOptions scaled = adaptive;
+    scaled.ipoptOptions["mu_oracle"] = "probing";
     errt::NmpcSolver freshScaled(uav(), scaled);
     const errt::NmpcSummary expectedScaled = freshScaled.solve(path, x0);
     reused.setOptions(scaled);
@@ -690,6 +691,8 @@ TEST(NmpcSolver, ChangedIpoptOptionsTakeEffectOnASolverThatHasSolved)
     const errt::NmpcSummary afterScaled = reused.solve(path, x0);
     EXPECT_EQ(afterScaled.iterations, expectedScaled.iterations);
     EXPECT_EQ(afterScaled.actuationCost, expectedScaled.actuationCost);
+    EXPECT_NE(after.iterations == afterScaled.iterations && after.actuationCost == afterScaled.actuationCost, true)
+        << "the oracle option should change this solve";
 }
 
 TEST(NmpcSolver, AWarmStartTakesItsMultipliersFromTheSolveItsInputsCameFrom)
@@ -702,7 +705,7 @@ TEST(NmpcSolver, AWarmStartTakesItsMultipliersFromTheSolveItsInputsCameFrom)
     o.threads = 1;
     const Eigen::VectorXd x0 = uav()->restState({0, 0, 1.5});
     const auto path = turnPath({0, 0, 1.5}, 0.75, 15, 45);
-    const auto other = turnPath({0, 0, 1.5}, 0.75, 30, -90);
+    const auto other = linePath({0, 0, 1.5}, -Eigen::Vector3d::UnitY(), 0.75, 30);  // another way from the start
     errt::NmpcSolver direct(uav(), o), interleaved(uav(), o);
     direct.solve(path, x0);
     const errt::NmpcSummary expected = direct.solve(path, x0);

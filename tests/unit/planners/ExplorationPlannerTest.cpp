@@ -999,5 +999,5 @@ TEST(ExplorationProblem, OnAHandBuiltMapTheWeightsDecideAsStated)
     const auto pruned = plan(1.0, 1.0, 1.0, true);
     EXPECT_EQ(pruned.selected, full.selected);
     EXPECT_EQ(pruned.evaluations[static_cast<std::size_t>(pruned.selected)].total, least);
-    EXPECT_LE(pruned.nmpcSolves, full.nmpcSolves);
+    EXPECT_LT(pruned.nmpcSolves, full.nmpcSolves) << "pruning skipped no solve: the comparison above tests nothing";
 }

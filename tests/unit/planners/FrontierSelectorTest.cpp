@@ -117,7 +117,8 @@ TEST(FrontierSelector, RanksByGainOverDistance)
     EXPECT_EQ(selector.select(goals, Vector3d(12.0, 1.0, 1.0)), 1);
     EXPECT_EQ(selector.select({kMiddleGoal}, Vector3d(8.0, 1.0, 1.0)), -1);
 
-    // Equal scores: the nearer goal first.
+    // Equal scores at equal distances: the lower index first (the distance tie-break has no test: equal scores at
+    // different distances need gains in an exact ratio).
     const auto tie = selector.rank({kRightGoal, kLeftGoal}, Vector3d(10.0, 1.0, 1.0));
     ASSERT_EQ(tie.size(), 2u);
     EXPECT_EQ(tie[0].index, 0u);  // same gain, same distance: the lower index

@@ -414,6 +414,7 @@ TEST(ERRTMultiGoal, ClearReplaysTheTreeWithASeededSampler)
     map.pdef->clearSolutionPaths();
     planner->ob::Planner::solve(10.0);
     const auto reseeded = flatten(planner->getCandidates(), map.si);
+    EXPECT_NE(reseeded, first) << "seed 99 grew the same tree as the construction seed";
     planner->clear();
     map.pdef->clearSolutionPaths();
     planner->ob::Planner::solve(10.0);

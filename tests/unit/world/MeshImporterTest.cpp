@@ -563,7 +563,8 @@ TEST(MeshImporter, FileErrors)
     errt::test::writeBytes(dir.file("mesh.xyz123"), "hello\n");
     expectError([&] { MeshImporter::import(dir.file("mesh.xyz123"), at(1.0)); }, {"mesh.xyz123"});
     // No triangles: a file of vertices and a line, and an empty triangle list.
-    expectError([&] { MeshImporter::import(kMeshDir + "/no_triangles.obj", at(1.0)); }, {"no_triangles.obj"});
+    expectError([&] { MeshImporter::import(kMeshDir + "/no_triangles.obj", at(1.0)); },
+                {"no_triangles.obj' holds no triangles (only 1 point or line primitives)"});
     expectError([&] { MeshImporter::fromTriangles({}, at(1.0), "nothing"); }, {"'nothing' holds no triangles"});
     // Random bytes under mesh names never crash.
     std::mt19937_64 rng(11);

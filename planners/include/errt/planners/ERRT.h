@@ -199,6 +199,8 @@ namespace errt
 
     private:
         void resetResults();
+        /** Sets the `seed` parameter's value to @p seed when it lies in that parameter's interval [1, 2^32 - 1]. */
+        void reportSeedIfInInterval(std::uint_fast32_t seed);
         /** An OMPL warning when the problem's ExplorationObjective weighs differently from K_d, K_nu, K_a here. */
         void warnIfWeightsDiffer() const;
         void extractCandidates(const MultiGoalRegion &goals, const ompl::base::PlannerTerminationCondition &ptc);
