@@ -125,8 +125,8 @@ endforeach()
 set(ERRT_CLI_DIR ${PROJECT_SOURCE_DIR}/src/cli)
 errt_add_test(test_cli_config unit/cli/TuningFileTest.cpp unit/cli/StopSignalTest.cpp unit/common/OrderStatisticsTest.cpp
   ${ERRT_CLI_DIR}/PlannerConfig.cpp ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/TextFile.cpp
-  ${ERRT_CLI_DIR}/MissionConfig.cpp ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/StopSignal.cpp
-  ${ERRT_CLI_DIR}/OutputFiles.cpp)
+  ${ERRT_CLI_DIR}/ClosestName.cpp ${ERRT_CLI_DIR}/MissionConfig.cpp ${ERRT_CLI_DIR}/CliError.cpp
+  ${ERRT_CLI_DIR}/StopSignal.cpp ${ERRT_CLI_DIR}/OutputFiles.cpp)
 target_include_directories(test_cli_config PRIVATE ${ERRT_CLI_DIR} ${PROJECT_SOURCE_DIR}/src
   ${PROJECT_BINARY_DIR}/src/cli/generated)
 target_link_libraries(test_cli_config PRIVATE yaml-cpp)

@@ -14,6 +14,7 @@ add_executable(errt_cli
   PlannerConfig.cpp
   PlannerOptions.cpp
   YamlFields.cpp
+  ClosestName.cpp
   TextFile.cpp
   WorldSource.cpp
   MissionConfig.cpp

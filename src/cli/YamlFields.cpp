@@ -1,5 +1,6 @@
 #include "YamlFields.h"
 
+#include "ClosestName.h"
 #include "CliError.h"
 #include "TextFile.h"
 
@@ -16,12 +17,6 @@
 
 namespace
 {
-    std::string lower(std::string s)
-    {
-        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-        return s;
-    }
-
     /** Receives a document's parse events and keeps where the document starts. */
     class DocumentStart : public YAML::EventHandler
     {
@@ -58,48 +53,18 @@ namespace
                                   ": a second YAML document starts here; the file must hold one (only the first "
                                   "would be read)");
     }
-
-    /** Levenshtein distance, case-insensitive. */
-    std::size_t editDistance(const std::string &a0, const std::string &b0)
-    {
-        const std::string a = lower(a0), b = lower(b0);
-        std::vector<std::size_t> row(b.size() + 1);
-        for (std::size_t j = 0; j <= b.size(); ++j)
-            row[j] = j;
-        for (std::size_t i = 1; i <= a.size(); ++i)
-        {
-            std::size_t diagonal = row[0];
-            row[0] = i;
-            for (std::size_t j = 1; j <= b.size(); ++j)
-            {
-                const std::size_t up = row[j];
-                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-                diagonal = up;
-            }
-        }
-        return row[b.size()];
-    }
 }  // namespace
 
 std::string errt::cli::yamlUnknownKey(const std::string &source, const std::string &key, const YAML::Node &node,
                                       const std::vector<std::string> &known)
 {
     const std::string bare = key.substr(key.find_last_of('.') + 1);
-    std::string closest, list;
-    std::size_t best = std::numeric_limits<std::size_t>::max();
+    std::string list;
     for (const std::string &k : known)
-    {
-        const std::size_t d = editDistance(bare, k);
-        if (d < best)
-        {
-            best = d;
-            closest = k;
-        }
         list += (list.empty() ? "" : ", ") + k;
-    }
-    const bool close = best <= std::max<std::size_t>(2, bare.size() / 3);
-    return yamlWhere(source, key, node) + " is unknown" + (close ? " (did you mean '" + closest + "'?)" : "") +
-           "; known keys: " + list;
+    const std::string closest = closestName(bare, known);
+    return yamlWhere(source, key, node) + " is unknown" +
+           (closest.empty() ? "" : " (did you mean '" + closest + "'?)") + "; known keys: " + list;
 }
 
 std::string errt::cli::yamlWhere(const std::string &source, const std::string &key, const YAML::Node &node)

@@ -1,4 +1,5 @@
 #include "CliError.h"
+#include "ClosestName.h"
 #include "Commands.h"
 
 #include <errt/Exception.h>
@@ -6,34 +7,75 @@
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 
+#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
-    /** "unknown command 'foo' for 'errt world'; expected one of: ..." when the deepest command parsed has
-     *  subcommands and the first argument it did not take is not an option; empty otherwise. */
-    std::string unknownCommand(const CLI::App &app)
+    /** The deepest command that the parse reached, and its full name ("errt world import") in @p path. */
+    const CLI::App &deepestCommand(const CLI::App &app, std::string &path)
     {
         const CLI::App *deepest = &app;
-        std::string path = "errt";
+        path = "errt";
         while (!deepest->get_subcommands().empty())
         {
             deepest = deepest->get_subcommands().front();
             path += " " + deepest->get_name();
         }
-        const std::vector<std::string> rest = deepest->remaining();
-        const auto commands = deepest->get_subcommands([](const CLI::App *) { return true; });
+        return *deepest;
+    }
+
+    /** "unknown command 'foo' for 'errt world'; expected one of: ..." when the deepest command parsed has
+     *  subcommands and the first argument it did not take is not an option; empty otherwise. */
+    std::string unknownCommand(const CLI::App &app)
+    {
+        std::string path;
+        const CLI::App &deepest = deepestCommand(app, path);
+        const std::vector<std::string> rest = deepest.remaining();
+        const auto commands = deepest.get_subcommands([](const CLI::App *) { return true; });
         if (rest.empty() || commands.empty() || rest.front().empty() || rest.front()[0] == '-')
             return {};
         std::string names;
         for (const CLI::App *c : commands)
             names += (names.empty() ? "" : ", ") + c->get_name();
         return "unknown command '" + rest.front() + "' for '" + path + "'; expected one of: " + names;
+    }
+
+    /**
+     * "unknown option '--voids' for 'errt explore'" (with the nearest long option's name when it looks like a
+     * misspelling) for the first argument the deepest command did not take that is an option, not a negative
+     * number; empty otherwise. CLI11 said "A subcommand is required" for `errt -x`, and listed the arguments it did
+     * not expect in reverse order ("3 --voids").
+     */
+    std::string unknownOption(const CLI::App &app)
+    {
+        std::string path;
+        const CLI::App &deepest = deepestCommand(app, path);
+        for (const std::string &arg : deepest.remaining())
+        {
+            if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.')
+                continue;
+            const std::string name = arg.substr(0, arg.find('='));
+            std::vector<std::string> known;
+            for (const CLI::Option *option : deepest.get_options())
+            {
+                for (const std::string &l : option->get_lnames())
+                    known.push_back("--" + l);
+                for (const std::string &s : option->get_snames())
+                    known.push_back("-" + s);
+            }
+            // A one-letter option is no misspelling of another ('-x' is not '-h').
+            const std::string closest = name.rfind("--", 0) == 0 ? errt::cli::closestName(name, known) : "";
+            return "unknown option '" + name + "' for '" + path + "'" +
+                   (closest.empty() ? "" : " (did you mean '" + closest + "'?)");
+        }
+        return {};
     }
 
     /**
@@ -149,7 +191,9 @@ int main(int argc, char **argv)
     }
     catch (const CLI::ParseError &e)
     {
-        const std::string unknown = unknownCommand(app);
+        std::string unknown = unknownCommand(app);
+        if (unknown.empty())
+            unknown = unknownOption(app);
         std::cerr << "errt: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << " (see --help)"
                   << std::endl;
         return 2;

@@ -163,7 +163,7 @@ namespace
                 {
                     failure = "CaveGenerator: could place only " + std::to_string(v) + " of the " +
                               std::to_string(o_.voids) + " voids of " + numberText(o_.voidSize) + " m in the " +
-                              sizeText() + " box; reduce voids or voidSize";
+                              sizeText() + " box; reduce voids or voidSize, or enlarge size";
                     return false;
                 }
                 placed.push_back(*box);
@@ -189,7 +189,7 @@ namespace
                 {
                     failure = "CaveGenerator: could place only " + std::to_string(r) + " of the " +
                               std::to_string(o_.rooms) + " rooms in the " + sizeText() +
-                              " box; reduce rooms or roomSizeMax";
+                              " box; reduce rooms or roomSizeMax, or enlarge size";
                     return false;
                 }
                 placed.push_back(*box);

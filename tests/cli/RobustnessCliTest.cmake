@@ -122,6 +122,13 @@ elseif(CASE STREQUAL "bad_integers")
   endif()
   run("unknown command 'foo' for 'errt'; expected one of: world, nmpc, plan, explore, bench" foo)
   run("unknown command 'foo' for 'errt world'; expected one of: generate, info, import" world foo)
+  # An unknown option is named, with the nearest long option of its command (CLI11 said "A subcommand is required"
+  # for `errt -x`, and "The following arguments were not expected: 3 --voids").
+  run("unknown option '-x' for 'errt' \\(see --help\\)\n" -x)
+  run("unknown option '--wrld' for 'errt explore' \\(did you mean '--world'\\?\\)" explore --wrld cave)
+  run("unknown option '--resolutoin' for 'errt world import' \\(did you mean '--resolution'\\?\\)"
+      world import "${WORK}/a.stl" --resolutoin=1)
+  run("unknown option '--voids' for 'errt explore' \\(see --help\\)\n" explore --world cave --voids 3 --out "${WORK}/x")
   run(ok --version)
   expect_match("${OUT}" "^errt [0-9]+\\.[0-9]+\\.[0-9]+")
   # An option without its value: CLI11 took the next flag as the value (a folder named --no-plots was made, the

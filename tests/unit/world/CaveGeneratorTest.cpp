@@ -293,6 +293,32 @@ TEST(CaveGenerator, CustomSizesWork)
         }
 }
 
+TEST(CaveGenerator, AFullBoxSaysWhatDidNotFitAndWhatToChange)
+{
+    const auto expectFailure = [](const CaveOptions &o, const std::string &fragment) {
+        ASSERT_TRUE(o.isValid());
+        try
+        {
+            CaveGenerator(o).generate();
+            ADD_FAILURE() << "no exception for " << fragment;
+        }
+        catch (const errt::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+        }
+    };
+    CaveOptions o = CaveOptions::paperCave(1);
+    o.size = Eigen::Vector3d(20, 20, 4);
+    o.rooms = 40;
+    o.voids = 0;
+    expectFailure(o, "of the 40 rooms in the 20 x 20 x 4 m box; reduce rooms or roomSizeMax, or enlarge size");
+    o = CaveOptions::paperCave(1);
+    o.size = Eigen::Vector3d(20, 20, 4);
+    o.voids = 6;
+    expectFailure(o, "of the 6 voids of ");
+    expectFailure(o, "reduce voids or voidSize, or enlarge size");
+}
+
 TEST(CaveGenerator, InvalidOptionsNameTheOption)
 {
     auto expectInvalid = [](const CaveOptions &o, const std::string &fragment) {
