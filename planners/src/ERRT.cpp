@@ -282,8 +282,7 @@ void errt::ERRT::setExplorationParameters(const ExplorationParameters &parameter
 errt::ExplorationParameters errt::ERRT::getExplorationParameters() const
 {
     ExplorationParameters p = exploration_;
-    if (getRange() > 0.0)
-        p.range = getRange();
+    p.range = getRange();  // 0 while RRT*'s range is automatic (before setup())
     return p;
 }
 

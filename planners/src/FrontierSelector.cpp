@@ -41,8 +41,8 @@ std::string errt::FrontierSelector::Options::validate() const
         return "max_tries (K) must be >= 1";
     if (iterations < 1)
         return "iterations must be >= 1";
-    if (!positiveFinite(range))
-        return "range must be finite and > 0";
+    if (range != 0.0 && !positiveFinite(range))
+        return "range must be 0 (automatic) or finite and > 0";
     if (!positiveFinite(goalRadius))
         return "goal_radius must be finite and > 0";
     if (!positiveFinite(interpolationSpacing))

@@ -6,6 +6,7 @@
 #include <errt/planners/ERRT.h>
 #include <errt/planners/ExplorationParameters.h>
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -287,6 +288,30 @@ TEST(ERRTParameters, ExplorationParametersRoundTripAndDriveTheTreeSettings)
     EXPECT_EQ(planner.params()["local_box_half_extent"].getValue(), "4 5 6");
     EXPECT_TRUE(planner.params().setParam("range", "3"));
     EXPECT_EQ(planner.getExplorationParameters().range, 3.0);
+}
+
+TEST(ERRTParameters, AnAutomaticRangeSurvivesARoundTripOfTheParameters)
+{
+    // A fresh ERRT has RRT*'s automatic range; reading the parameters, changing one and setting them back kept
+    // 1.5 m (the struct's default) instead, which is not RRT*'s behaviour on any but a 7.5 m space.
+    const auto si = space3();
+    errt::ERRT planner(si);
+    EXPECT_EQ(planner.getRange(), 0.0);
+    errt::ExplorationParameters p = planner.getExplorationParameters();
+    EXPECT_EQ(p.range, 0.0);
+    EXPECT_EQ(p.validate(), "");
+    p.nGoal = 7;
+    planner.setExplorationParameters(p);
+    EXPECT_EQ(planner.getRange(), 0.0);
+    planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
+    planner.setup();
+    const double automatic = 0.2 * si->getMaximumExtent();  // RRT*'s own choice at setup()
+    EXPECT_DOUBLE_EQ(planner.getRange(), automatic);
+    EXPECT_DOUBLE_EQ(planner.getExplorationParameters().range, automatic);
+    // A set range is reported as set.
+    p.range = 2.5;
+    planner.setExplorationParameters(p);
+    EXPECT_EQ(planner.getExplorationParameters().range, 2.5);
 }
 
 namespace

@@ -677,6 +677,27 @@ TEST(ExplorationProblem, RRTstarBaselineIsEvaluatedTheSameWay)
                 1e-9 * std::max(1.0, std::abs(e.total)));
 }
 
+TEST(ExplorationProblem, RangeZeroIsRRTstarsAutomaticRangeForEveryTreePlanner)
+{
+    // range 0 (what ERRT reports while RRT*'s range is automatic) is accepted and reaches the RRT*-based planners as
+    // RRT*'s automatic range (0.2 of the planning space's extent, here several metres): a different tree.
+    const Cave cave(1);
+    const Eigen::VectorXd x0 = errt::ExplorationProblem::uavState(cave.start);
+    using Planner = errt::ExplorationProblem::Planner;
+    for (const Planner planner : {Planner::ERRT, Planner::RRTstar, Planner::Frontier})
+    {
+        errt::ExplorationProblem problem;
+        auto p = testParameters(4);
+        p.planner = planner;
+        const auto fixed = problem.solve(cave.known, cave.world->bounds(), x0, p);
+        p.range = 0.0;
+        const auto automatic = problem.solve(cave.known, cave.world->bounds(), x0, p);
+        ASSERT_EQ(automatic.outcome, errt::ExplorationProblem::Outcome::Selected)
+            << errt::toString(planner) << ": " << automatic.message;
+        EXPECT_NE(automatic.path, fixed.path) << errt::toString(planner);
+    }
+}
+
 TEST(ExplorationProblem, AnExcludedRRTstarPathIsNoCandidateAndNoExactSolution)
 {
     // A 30 x 8 x 3 m corridor known free up to x = 20 m, unknown beyond; a 3 m lidar and 10 m goal balls, so that

@@ -136,7 +136,10 @@ TEST(Robustness, NonFiniteZeroAndNegativeParametersAreRejectedByName)
     p.range = -1.0;
     expectNamed(p, "range");
     p = small();
-    p.range = 0.0;
+    p.range = 1e-12;  // 0 is RRT*'s automatic range; a positive range must be at least kMinRange
+    expectNamed(p, "range");
+    p = small();
+    p.range = kNaN;
     expectNamed(p, "range");
     p = small();
     p.nP = 0;  // the NMPC horizon

@@ -155,8 +155,8 @@ namespace errt
          */
         void setExplorationParameters(const ExplorationParameters &parameters);
         /**
-         * @brief Every parameter; `range` is RRT*'s current one when set (> 0: after setRange() or setup(); before,
-         * while RRT*'s range is automatic, the struct's), `seed` the planner's own.
+         * @brief Every parameter; `range` is RRT*'s current one (0 while it is automatic, before setup(); so that
+         * setExplorationParameters(getExplorationParameters()) keeps an automatic range), `seed` the planner's own.
          */
         ExplorationParameters getExplorationParameters() const;
 

@@ -44,8 +44,10 @@ namespace errt
         double robotRadius{0.4};  ///< robot_radius: robot sphere radius [m], [0.01, 10]
         /** @brief Least `range` (RRT*'s setup() replaces a range below the machine epsilon by its automatic one). */
         static constexpr double kMinRange = 1e-9;
-        double range{1.5};       ///< range: tree extension length [m], finite and >= kMinRange (RRT*'s `range`)
-        double goalRadius{0.5};  ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
+        /** @brief range: tree extension length [m] (RRT*'s `range`): finite and >= kMinRange, or 0 for RRT*'s
+         *  automatic range (0.2 of the planning space's extent, fixed at the planner's setup()). */
+        double range{1.5};
+        double goalRadius{0.5};             ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
         double interpolationSpacing{0.75};  ///< interpolation_spacing: path point spacing [m], [0.01, 100]
         std::uint64_t seed{1};              ///< seed: seed of goals and tree, [1, 2^32 - 1]
         bool pruning{true};                 ///< pruning: exact lower-bound pruning of NMPC solves
