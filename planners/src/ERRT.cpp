@@ -8,6 +8,7 @@
 #include "common/ParameterText.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
@@ -282,7 +283,10 @@ void errt::ERRT::setExplorationParameters(const ExplorationParameters &parameter
 errt::ExplorationParameters errt::ERRT::getExplorationParameters() const
 {
     ExplorationParameters p = exploration_;
-    p.range = getRange();  // 0 while RRT*'s range is automatic (before setup())
+    // RRT*'s range: 0 while it is automatic (before setup()); one that its C++ setter took but solve() refuses is
+    // not reported (the struct's stays), so that the parameters returned are valid.
+    if (inheritedRange("range", "").accepts(getRange()))
+        p.range = getRange();
     return p;
 }
 
@@ -468,6 +472,10 @@ ob::PlannerStatus errt::ERRT::solve(const ob::PlannerTerminationCondition &ptc)
         times_.total = secondsSince(start);
         return ob::PlannerStatus::ABORT;
     }
+    // Range 0 is RRT*'s automatic range, which RRT* fixes in setup() only: set after setup(), it would be a step of
+    // length 0.
+    if (range == 0.0 && setup_)
+        ompl::tools::SelfConfig(si_, getName()).configurePlannerRange(maxDistance_);
     checkValidity();
     const auto multi = std::dynamic_pointer_cast<MultiGoalRegion>(pdef_->getGoal());
     if (multi && multi->getGoalCount() == 0)

@@ -17,14 +17,14 @@ namespace
         return out.str();
     }
 
-    /** Empty when @p value is 0 (automatic) or finite and >= @p low. */
-    std::string zeroOrAtLeast(const char *name, double value, double low, const char *unit)
+    /** Empty for a valid `range` (ExplorationParameters::acceptsRange()). */
+    std::string rangeCheck(double range)
     {
-        if (value == 0.0 || (std::isfinite(value) && value >= low))
+        if (errt::ExplorationParameters::acceptsRange(range))
             return {};
         std::ostringstream out;
-        out << "parameter '" << name << "' is " << value << "; it must be 0 (automatic) or a finite number >= " << low
-            << unit;
+        out << "parameter 'range' is " << range
+            << "; it must be 0 (automatic) or a finite number >= " << errt::ExplorationParameters::kMinRange << " [m]";
         return out.str();
     }
 
@@ -65,7 +65,7 @@ std::string errt::ExplorationParameters::validate() const
         inRange("g_res", gRes, 0.0, 10.0, " m (0 = the octree's resolution)"),
         countInRange<unsigned int>("n_p", nP, 1, 1000),
         inRange("robot_radius", robotRadius, 0.01, 10.0, " m"),
-        zeroOrAtLeast("range", range, kMinRange, " [m]"),
+        rangeCheck(range),
         inRange("goal_radius", goalRadius, 0.01, 100.0, " m"),
         inRange("interpolation_spacing", interpolationSpacing, 0.01, 100.0, " m"),
         countInRange<std::uint64_t>("seed", seed, 1, 0xffffffffULL),

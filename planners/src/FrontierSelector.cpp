@@ -1,4 +1,5 @@
 #include <errt/Exception.h>
+#include <errt/planners/ExplorationParameters.h>
 #include <errt/planners/FrontierSelector.h>
 #include <errt/planners/TrajectoryImprover.h>
 
@@ -41,8 +42,8 @@ std::string errt::FrontierSelector::Options::validate() const
         return "max_tries (K) must be >= 1";
     if (iterations < 1)
         return "iterations must be >= 1";
-    if (range != 0.0 && !positiveFinite(range))
-        return "range must be 0 (automatic) or finite and > 0";
+    if (!ExplorationParameters::acceptsRange(range))
+        return "range must be 0 (automatic) or a finite number >= 1e-9";
     if (!positiveFinite(goalRadius))
         return "goal_radius must be finite and > 0";
     if (!positiveFinite(interpolationSpacing))

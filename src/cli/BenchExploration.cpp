@@ -16,6 +16,7 @@
 #include "MissionOutputs.h"
 #include "OutputFiles.h"
 #include "StopSignal.h"
+#include "TextFile.h"
 #include "WorldSource.h"
 #include "YamlFields.h"
 #include "common/OrderStatistics.h"
@@ -148,10 +149,7 @@ namespace
 
     CsvTable readCsv(const fs::path &path)
     {
-        errt::cli::rejectFolder(path.string());
-        std::ifstream in(path);
-        if (!in)
-            throw CliError("cannot read " + path.string());
+        std::istringstream in(errt::cli::readTextFile(path.string(), "a table of runs"));
         CsvTable table;
         std::string line;
         std::size_t lineNo = 0;
@@ -1005,14 +1003,12 @@ namespace
         {
             const fs::path root(dir);
             const fs::path benchPath = root / "bench.json";
-            errt::cli::rejectFolder(benchPath.string());
-            std::ifstream in(benchPath);
-            require(static_cast<bool>(in),
-                    "cannot read " + benchPath.string() + " (is " + dir + " an `errt bench exploration` folder?)");
+            const std::string text = errt::cli::readTextFile(benchPath.string(), "a sweep's bench.json",
+                                                             " (is " + dir + " an `errt bench exploration` folder?)");
             nlohmann::json bench;
             try
             {
-                in >> bench;
+                bench = nlohmann::json::parse(text);
             }
             catch (const nlohmann::json::exception &e)
             {

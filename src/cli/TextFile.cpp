@@ -1,10 +1,17 @@
 #include "TextFile.h"
 
 #include "CliError.h"
-#include "YamlFields.h"
 
 #include <array>
+#include <filesystem>
 #include <fstream>
+
+void errt::cli::rejectFolder(const std::string &path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw CliError("'" + path + "' is a folder, not a file");
+}
 
 std::string errt::cli::readTextFile(const std::string &path, const std::string &what, const std::string &unreadableHint)
 {

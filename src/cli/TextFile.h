@@ -5,6 +5,9 @@
 
 namespace errt::cli
 {
+    /** @brief Throw CliError naming @p path when it is a folder (reading one fails with a C++ library message). */
+    void rejectFolder(const std::string &path);
+
     /** @brief The largest input text file (a configuration, a path) that readTextFile() reads. */
     constexpr std::size_t kMaxTextFileBytes = std::size_t{16} << 20;
 

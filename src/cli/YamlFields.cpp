@@ -10,7 +10,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -37,21 +36,43 @@ namespace
         void OnMapEnd() override {}
     };
 
+    /** True when the last line before offset @p pos of @p text that is neither blank nor a comment is "...". */
+    bool afterDocumentEnd(const std::string &text, std::size_t pos)
+    {
+        std::istringstream lines(text.substr(0, std::min(pos, text.size())));
+        std::string line, last;
+        while (std::getline(lines, line))
+        {
+            line.erase(0, line.find_first_not_of(" \t\r"));
+            if (!line.empty() && line[0] != '#')
+                last = line;
+        }
+        return last.rfind("...", 0) == 0;
+    }
+
     /**
-     * A CliError when @p text holds a second YAML document (YAML::Load reads the first only). The parser is asked
-     * for two documents, never more: yaml-cpp 0.7's YAML::LoadAll loops without end on some malformed input, where
-     * each call returns an empty document without consuming anything.
+     * A CliError when @p text holds more than its first YAML document, which YAML::Load reads alone: a second
+     * document (after `---`, a directive or `...`), or content the parser could not place in the first (e.g. a
+     * line indented less than the first one). The parser is asked for two documents, never more: yaml-cpp 0.7's
+     * YAML::LoadAll loops without end on some malformed input, where each call returns an empty document without
+     * consuming anything.
      */
-    void rejectSecondDocument(const std::string &text, const std::string &path)
+    void rejectMoreThanOneDocument(const std::string &text, const std::string &source)
     {
         std::istringstream in(text);
         YAML::Parser parser(in);
         DocumentStart first, second;
         if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second))
             return;
-        throw errt::cli::CliError(path + ":" + std::to_string(second.mark.line + 1) +
-                                  ": a second YAML document starts here; the file must hold one (only the first "
-                                  "would be read)");
+        const std::size_t pos = static_cast<std::size_t>(std::max(0, second.mark.pos));
+        const std::string where = source + ":" + std::to_string(second.mark.line + 1) + ": ";
+        if (text.compare(pos, 3, "---") == 0 || text.compare(pos, 1, "%") == 0 || afterDocumentEnd(text, pos))
+            throw errt::cli::CliError(where +
+                                      "a second YAML document starts here; the file must hold one (only the first "
+                                      "would be read)");
+        throw errt::cli::CliError(where +
+                                  "invalid YAML: content after the end of the document (check its "
+                                  "indentation)");
     }
 }  // namespace
 
@@ -273,24 +294,21 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
     }
 }
 
-void errt::cli::rejectFolder(const std::string &path)
+YAML::Node errt::cli::yamlLoadText(const std::string &text, const std::string &source)
 {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw CliError("'" + path + "' is a folder, not a file");
-}
-
-YAML::Node errt::cli::yamlLoadFile(const std::string &path, const std::string &unreadableHint)
-{
-    const std::string text = readTextFile(path, "a configuration", unreadableHint);
     try
     {
         YAML::Node node = YAML::Load(text);
-        rejectSecondDocument(text, path);
+        rejectMoreThanOneDocument(text, source);
         return node;
     }
     catch (const YAML::Exception &e)
     {
-        throw CliError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+        throw CliError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
     }
+}
+
+YAML::Node errt::cli::yamlLoadFile(const std::string &path, const std::string &unreadableHint)
+{
+    return yamlLoadText(readTextFile(path, "a configuration", unreadableHint), path);
 }

@@ -65,12 +65,14 @@ namespace errt::cli
     void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                       const YamlHandlers &handlers);
     /**
+     * @brief Parse the YAML text @p text, named @p source in messages; CliError naming the line of invalid YAML, and
+     * when the text holds more than one document (yaml-cpp would read the first alone).
+     */
+    YAML::Node yamlLoadText(const std::string &text, const std::string &source);
+    /**
      * @brief Read and parse the YAML file @p path; CliError naming the file (and the line for invalid YAML) on
      * failure (as readTextFile()), and for a file holding more than one YAML document.
      * @p unreadableHint is appended to the message for a file that cannot be opened.
      */
     YAML::Node yamlLoadFile(const std::string &path, const std::string &unreadableHint = "");
-
-    /** @brief Throw CliError naming @p path when it is a folder (reading one fails with a C++ library message). */
-    void rejectFolder(const std::string &path);
 }  // namespace errt::cli

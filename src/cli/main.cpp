@@ -49,31 +49,39 @@ namespace
 
     /**
      * "unknown option '--voids' for 'errt explore'" (with the nearest long option's name when it looks like a
-     * misspelling) for the first argument the deepest command did not take that is an option, not a negative
-     * number; empty otherwise. CLI11 said "A subcommand is required" for `errt -x`, and listed the arguments it did
-     * not expect in reverse order ("3 --voids").
+     * misspelling) for the first argument that a command of the parse did not take and that is an option, not a
+     * negative number, nor what follows `--`; the deepest command first. Empty when there is none. CLI11 said "A
+     * subcommand is required" for `errt -x`, and listed the arguments it did not expect in reverse order
+     * ("3 --voids").
      */
     std::string unknownOption(const CLI::App &app)
     {
-        std::string path;
-        const CLI::App &deepest = deepestCommand(app, path);
-        for (const std::string &arg : deepest.remaining())
+        std::vector<const CLI::App *> chain{&app};
+        while (!chain.back()->get_subcommands().empty())
+            chain.push_back(chain.back()->get_subcommands().front());
+        for (std::size_t level = chain.size(); level-- > 0;)
         {
-            if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.')
-                continue;
-            const std::string name = arg.substr(0, arg.find('='));
-            std::vector<std::string> known;
-            for (const CLI::Option *option : deepest.get_options())
+            const CLI::App &command = *chain[level];
+            for (const std::string &arg : command.remaining())
             {
-                for (const std::string &l : option->get_lnames())
-                    known.push_back("--" + l);
-                for (const std::string &s : option->get_snames())
-                    known.push_back("-" + s);
+                if (arg == "--")  // CLI11 keeps it as a mark before positionals; what follows is no option
+                    break;
+                if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) ||
+                    arg[1] == '.')
+                    continue;
+                const std::string name = arg.substr(0, arg.find('='));
+                std::string path = "errt";
+                for (std::size_t k = 1; k <= level; ++k)
+                    path += " " + chain[k]->get_name();
+                // Long options only: a one-letter option is no misspelling of another ('-x' is not '-h').
+                std::vector<std::string> known;
+                for (const CLI::Option *option : command.get_options())
+                    for (const std::string &l : option->get_lnames())
+                        known.push_back("--" + l);
+                const std::string closest = name.rfind("--", 0) == 0 ? errt::cli::closestName(name, known) : "";
+                return "unknown option '" + name + "' for '" + path + "'" +
+                       (closest.empty() ? "" : " (did you mean '" + closest + "'?)");
             }
-            // A one-letter option is no misspelling of another ('-x' is not '-h').
-            const std::string closest = name.rfind("--", 0) == 0 ? errt::cli::closestName(name, known) : "";
-            return "unknown option '" + name + "' for '" + path + "'" +
-                   (closest.empty() ? "" : " (did you mean '" + closest + "'?)");
         }
         return {};
     }

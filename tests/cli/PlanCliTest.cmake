@@ -190,9 +190,30 @@ elseif(CASE STREQUAL "config_one_document")
   file(WRITE "${WORK}/line.csv" "x,y,z\n0,0,1\n1,0,1\n")
   run("--config: .*two.yaml:3: a second YAML document starts here" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/two.yaml")
-  # A document end marker is not a second document.
+  run("--tunings: .*two.yaml:3: a second YAML document starts here" bench exploration --worlds "${MAP}"
+      --tunings "${WORK}/two.yaml" --out "${WORK}/bx")
+  run("--index: .*two.yaml:3: a second YAML document starts here" bench planning --index "${WORK}/two.yaml"
+      --out "${WORK}/bp")
+  config(trailing.yaml "K_d: 1" "---")
+  run("--config: .*trailing.yaml:3: a second YAML document starts here" plan --map "${MAP}" --start 10.5 17.5 1.5
+      --config trailing.yaml)
+  config(bare.yaml "K_d: 1" "..." "" "# the next document has no ---" "K_d: 2")
+  run("--config: .*bare.yaml:6: a second YAML document starts here" plan --map "${MAP}" --start 10.5 17.5 1.5
+      --config bare.yaml)
+  # Content the parser could not place in the first document (yaml-cpp dropped it silently).
+  config(dedent.yaml "  K_d: 1" "K_nu: 2")
+  run("--config: .*dedent.yaml:3: invalid YAML: content after the end of the document \\(check its indentation\\)"
+      plan --map "${MAP}" --start 10.5 17.5 1.5 --config dedent.yaml)
+  # A document end marker, a leading document start and a directive are one document; range 0 is RRT*'s automatic
+  # range.
   config(ended.yaml "iter: 50" "...")
   run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config ended.yaml --json)
+  file(WRITE "${WORK}/directive.yaml" "%YAML 1.2\n---\niter: 50\nrange: 0\n...\n")
+  run(ok plan --map "${MAP}" --start 10.5 17.5 1.5 --config "${WORK}/directive.yaml" --json)
+  string(JSON status GET "${OUT}" status)
+  if(NOT status MATCHES "^(selected|no_candidate)$")
+    message(FATAL_ERROR "range 0: status ${status}")
+  endif()
   # A file that never ends is refused after 16 MiB.
   run("--config: '/dev/zero' is larger than 16 MiB; it cannot be a configuration"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config /dev/zero)

@@ -1,4 +1,5 @@
-// libFuzzer target: the YAML planner configuration (parsePlannerConfig) and the mission tuning
+// libFuzzer target: the YAML reading of every configuration (yamlLoadText: one document, the line of an error), the
+// YAML planner configuration (parsePlannerConfig) and the mission tuning
 // (loadMissionTuning, planner keys plus a `mission:` section) of the CLI. CliError and yaml-cpp's exceptions are
 // expected rejections; anything else is a finding, as is an accepted configuration that does not validate.
 
@@ -7,6 +8,7 @@
 #include "CliError.h"
 #include "MissionConfig.h"
 #include "PlannerConfig.h"
+#include "YamlFields.h"
 
 #include <errt/mission/MissionOptions.h>
 
@@ -28,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     try
     {
         errt::ExplorationProblem::Parameters parameters;
-        const auto sections = errt::cli::parsePlannerConfig(YAML::Load(text), "fuzz.yaml", parameters, {"mission"});
+        const auto sections = errt::cli::parsePlannerConfig(errt::cli::yamlLoadText(text, "fuzz.yaml"), "fuzz.yaml",
+                                                            parameters, {"mission"});
         if (!parameters.validate().empty())
             __builtin_trap();  // an accepted configuration is a valid one
         accepted = true;

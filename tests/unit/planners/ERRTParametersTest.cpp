@@ -7,6 +7,7 @@
 #include <errt/planners/ExplorationParameters.h>
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -312,6 +313,23 @@ TEST(ERRTParameters, AnAutomaticRangeSurvivesARoundTripOfTheParameters)
     p.range = 2.5;
     planner.setExplorationParameters(p);
     EXPECT_EQ(planner.getExplorationParameters().range, 2.5);
+    // Range 0 set after setup() is the automatic range again at the next solve() (RRT* fixes it in setup() only;
+    // it was a step of length 0).
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(si), goal(si);
+    start = std::vector<double>{1, 1, 1};
+    goal = std::vector<double>{9, 9, 9};
+    pdef->setStartAndGoalStates(start, goal, 0.5);
+    planner.setProblemDefinition(pdef);
+    p.range = 0.0;
+    p.iter = 200;
+    planner.setExplorationParameters(p);
+    ASSERT_TRUE(planner.isSetup());
+    EXPECT_TRUE(planner.ob::Planner::solve(5.0));
+    EXPECT_DOUBLE_EQ(planner.getRange(), automatic);
+    // A range that RRT*'s setter took but solve() refuses is not reported: the parameters stay valid.
+    planner.setRange(-3.0);
+    EXPECT_EQ(planner.getExplorationParameters().validate(), "");
 }
 
 namespace

@@ -20,7 +20,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -229,6 +231,17 @@ TEST(FrontierSelector, StatusesAndMisuse)
     bad = errt::FrontierSelector::Options();
     bad.maxTries = 0;
     EXPECT_THROW(errt::FrontierSelector(s.visibility, bad), errt::Exception);
+    // range as ExplorationParameters::range: 0 is RRT*'s automatic range, a positive one at least 1e-9.
+    for (const double range : {-1.0, 1e-12, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        bad = errt::FrontierSelector::Options();
+        bad.range = range;
+        EXPECT_NE(bad.validate().find("range must be 0 (automatic) or a finite number >= 1e-9"), std::string::npos)
+            << range;
+    }
+    bad = errt::FrontierSelector::Options();
+    bad.range = 0.0;
+    EXPECT_EQ(bad.validate(), "");
     EXPECT_THROW(selector.rank({Vector3d(1.0, std::nan(""), 1.0)}, robot), errt::Exception);
     EXPECT_THROW(selector.plan(nullptr, robot, {kLeftGoal}), errt::Exception);
 }

@@ -193,7 +193,9 @@ TEST(Robustness, SetParamOutOfRangeOrNotANumberIsFalseWithAWarning)
     b.setHigh(10.0);
     space->setBounds(b);
     errt::ERRT planner(std::make_shared<ompl::base::SpaceInformation>(space));
+    planner.setRange(1.5);  // a set range (a fresh planner's is automatic: 0), so that keeping it is checked below
     const errt::ExplorationParameters before = planner.getExplorationParameters();
+    ASSERT_EQ(before.range, 1.5);
     const std::vector<std::pair<std::string, std::string>> outOfRange{
         {"r_s", "1e300"},  {"r_s", "-1"},          {"n_p", "0"},
         {"n_p", "5000"},   {"goal_radius", "1e9"}, {"g_res", "-0.5"},
@@ -205,8 +207,10 @@ TEST(Robustness, SetParamOutOfRangeOrNotANumberIsFalseWithAWarning)
         EXPECT_FALSE(planner.params().setParam(name, value)) << name << " = " << value;
         EXPECT_TRUE(contains(capture.text(), "'" + name + "'")) << name << " = " << value << ": " << capture.text();
     }
-    // `range` is RRT*'s own parameter, not one of ERRT's: OMPL takes <= 0 to mean "automatic" (setup() picks a
-    // fraction of the space's extent). ExplorationProblem always sets a validated ExplorationParameters::range.
+    // `range` is RRT*'s own parameter, read strictly: 0 is RRT*'s "automatic" (setup() picks a fraction of the
+    // space's extent); a negative one is refused.
+    EXPECT_FALSE(planner.params().setParam("range", "-1"));
+    EXPECT_EQ(planner.getRange(), 1.5);
     EXPECT_TRUE(planner.params().setParam("range", "0"));
     EXPECT_EQ(planner.getRange(), 0.0);
     EXPECT_TRUE(planner.params().setParam("range", std::to_string(before.range)));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -47,6 +48,8 @@ namespace errt
         /** @brief range: tree extension length [m] (RRT*'s `range`): finite and >= kMinRange, or 0 for RRT*'s
          *  automatic range (0.2 of the planning space's extent, fixed at the planner's setup()). */
         double range{1.5};
+        /** @brief True for a valid `range`: 0 (automatic), or finite and >= kMinRange. */
+        static bool acceptsRange(double range) { return range == 0.0 || (std::isfinite(range) && range >= kMinRange); }
         double goalRadius{0.5};             ///< goal_radius: radius of each goal's ball [m], [0.01, 100]
         double interpolationSpacing{0.75};  ///< interpolation_spacing: path point spacing [m], [0.01, 100]
         std::uint64_t seed{1};              ///< seed: seed of goals and tree, [1, 2^32 - 1]

@@ -58,7 +58,7 @@ namespace errt
             std::size_t maxTries{10};
             /** RRT* iterations per try (>= 1). */
             unsigned int iterations{1500};
-            /** RRT*'s extension range [m] (finite, > 0; or 0 for RRT*'s automatic range). */
+            /** RRT*'s extension range [m]: as ExplorationParameters::range (0 for RRT*'s automatic range). */
             double range{1.5};
             /** Radius of the goal ball [m] (finite, > 0). */
             double goalRadius{0.5};
