@@ -135,7 +135,19 @@ namespace
                 x0 = Eigen::Map<const Eigen::VectorXd>(args.state.data(), static_cast<Eigen::Index>(args.state.size()));
                 errt::cli::require(x0.allFinite(), "--state: all 8 entries must be finite numbers");
             }
-            errt::NmpcSolver solver(model, config.options);
+            // The solver's options are the file's: an option Ipopt does not know, or a value it refuses, names it.
+            std::unique_ptr<errt::NmpcSolver> made;
+            try
+            {
+                made = std::make_unique<errt::NmpcSolver>(model, config.options);
+            }
+            catch (const errt::Exception &e)
+            {
+                if (args.config.empty())
+                    throw;
+                throw errt::cli::CliError("--config: " + args.config + ": " + e.what());
+            }
+            errt::NmpcSolver &solver = *made;
             const errt::NmpcSummary summary = solver.solve(path, x0);
 
             if (args.json)

@@ -259,6 +259,13 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/ipopt_print.yaml" "solver:\n  ipopt:\n    print_level: 5\n")
   run("--json: solver.ipopt.print_level \\(5\\) is an Ipopt output option" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/ipopt_print.yaml" --json)
+  # An Ipopt option that Ipopt does not know or whose value it refuses names the file (it did not).
+  file(WRITE "${WORK}/unknown_ipopt.yaml" "solver:\n  ipopt:\n    bogus_option: 3\n")
+  run("--config: .*unknown_ipopt.yaml: NmpcSolver: unknown Ipopt option 'bogus_option'" nmpc
+      --path "${WORK}/line.csv" --config "${WORK}/unknown_ipopt.yaml")
+  file(WRITE "${WORK}/bad_ipopt.yaml" "solver:\n  ipopt:\n    max_iter: abc\n")
+  run("--config: .*bad_ipopt.yaml: NmpcSolver: invalid value 'abc' for Ipopt option 'max_iter'" nmpc
+      --path "${WORK}/line.csv" --config "${WORK}/bad_ipopt.yaml")
   run("--config: cannot read '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
   # A folder given as the file: named, not a C++ library message ("basic_filebuf::underflow ...").
   run("--config: '.*' is a folder, not a file" nmpc --path "${WORK}/line.csv" --config "${WORK}")
