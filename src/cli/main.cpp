@@ -117,9 +117,14 @@ namespace
                     return name + ": empty value";
                 continue;
             }
-            // The first value only: for too few of several (`--start 1 2 --out F`), CLI11's count is clearer.
+            // Nothing after it: CLI11 said "1 required FLOAT missing" for `--state`, which takes 8.
             if (i + 1 >= argc)
-                continue;
+            {
+                const int wanted = option->get_items_expected_min();
+                return name + ": expected " + (wanted == 1 ? "a value" : std::to_string(wanted) + " values") +
+                       ", got none";
+            }
+            // The first value only: for too few of several (`--start 1 2 --out F`), CLI11's count is clearer.
             const std::string value = argv[i + 1];
             if (value.empty())
                 return name + ": empty value";
