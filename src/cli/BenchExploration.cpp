@@ -149,7 +149,11 @@ namespace
 
     CsvTable readCsv(const fs::path &path)
     {
-        std::istringstream in(errt::cli::readTextFile(path.string(), "a table of runs"));
+        // Streamed, without readTextFile()'s cap: a shard's coverage.csv grows with its runs (about 75 KB each).
+        errt::cli::rejectFolder(path.string());
+        std::ifstream in(path);
+        if (!in)
+            throw CliError("cannot read '" + path.string() + "'");
         CsvTable table;
         std::string line;
         std::size_t lineNo = 0;

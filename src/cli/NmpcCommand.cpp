@@ -143,9 +143,12 @@ namespace
             }
             catch (const errt::Exception &e)
             {
-                if (args.config.empty())
+                // Only the file's Ipopt options: the solver's other errors come from the installation.
+                const std::string what = e.what();
+                if (config.options.ipoptOptions.empty() || (what.find("Ipopt option") == std::string::npos &&
+                                                            what.find("rejected an option") == std::string::npos))
                     throw;
-                throw errt::cli::CliError("--config: " + args.config + ": " + e.what());
+                throw errt::cli::CliError("--config: " + args.config + ": " + what);
             }
             errt::NmpcSolver &solver = *made;
             const errt::NmpcSummary summary = solver.solve(path, x0);

@@ -36,18 +36,38 @@ namespace
         void OnMapEnd() override {}
     };
 
-    /** True when the last line before offset @p pos of @p text that is neither blank nor a comment is "...". */
-    bool afterDocumentEnd(const std::string &text, std::size_t pos)
+    /** Whether @p line starts with the marker @p marker ("---" or "...") at column 0, followed by a blank or its end.
+     */
+    bool startsWithMarker(const std::string &line, const char *marker)
     {
-        std::istringstream lines(text.substr(0, std::min(pos, text.size())));
-        std::string line, last;
-        while (std::getline(lines, line))
+        return line.compare(0, 3, marker) == 0 &&
+               (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    }
+
+    /**
+     * Whether the line @p line (0-based) of @p text starts a YAML document: it starts with `---`, or the last line
+     * before it that is neither blank nor a comment ends a document (`...`) or is a directive (`%`). The lines are
+     * found by their line feeds (the parser's byte offsets differ after a byte order mark or in UTF-16); a line
+     * outside the text starts none.
+     */
+    bool startsADocument(const std::string &text, int line)
+    {
+        std::istringstream lines(text);
+        std::string current, last;
+        for (int k = 0; std::getline(lines, current); ++k)
         {
-            line.erase(0, line.find_first_not_of(" \t\r"));
-            if (!line.empty() && line[0] != '#')
-                last = line;
+            if (k == 0 && current.compare(0, 3, "\xEF\xBB\xBF") == 0)  // a UTF-8 byte order mark
+                current.erase(0, 3);
+            if (!current.empty() && current.back() == '\r')
+                current.pop_back();
+            if (k == line)
+                return startsWithMarker(current, "---") || startsWithMarker(last, "...") ||
+                       (!last.empty() && last[0] == '%');
+            const std::size_t first = current.find_first_not_of(" \t");
+            if (first != std::string::npos && current[first] != '#')
+                last = current;
         }
-        return last.rfind("...", 0) == 0;
+        return false;
     }
 
     /**
@@ -64,9 +84,8 @@ namespace
         DocumentStart first, second;
         if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second))
             return;
-        const std::size_t pos = static_cast<std::size_t>(std::max(0, second.mark.pos));
         const std::string where = source + ":" + std::to_string(second.mark.line + 1) + ": ";
-        if (text.compare(pos, 3, "---") == 0 || text.compare(pos, 1, "%") == 0 || afterDocumentEnd(text, pos))
+        if (startsADocument(text, second.mark.line))
             throw errt::cli::CliError(where +
                                       "a second YAML document starts here; the file must hold one (only the first "
                                       "would be read)");

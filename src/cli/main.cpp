@@ -50,12 +50,17 @@ namespace
     /**
      * "unknown option '--voids' for 'errt explore'" (with the nearest long option's name when it looks like a
      * misspelling) for the first argument that a command of the parse did not take and that is an option, not a
-     * negative number, nor what follows `--`; the deepest command first. Empty when there is none. CLI11 said "A
-     * subcommand is required" for `errt -x`, and listed the arguments it did not expect in reverse order
+     * negative number; the deepest command first; none on a command line with `--`. Empty when there is none. CLI11
+     * said "A subcommand is required" for `errt -x`, and listed the arguments it did not expect in reverse order
      * ("3 --voids").
      */
-    std::string unknownOption(const CLI::App &app)
+    std::string unknownOption(const CLI::App &app, int argc, char **argv)
     {
+        // After `--`, CLI11 may hand the rest back to a parent command, which reads it as options again: its own
+        // message is the right one then.
+        for (int i = 1; i < argc; ++i)
+            if (std::string(argv[i]) == "--")
+                return {};
         std::vector<const CLI::App *> chain{&app};
         while (!chain.back()->get_subcommands().empty())
             chain.push_back(chain.back()->get_subcommands().front());
@@ -64,8 +69,6 @@ namespace
             const CLI::App &command = *chain[level];
             for (const std::string &arg : command.remaining())
             {
-                if (arg == "--")  // CLI11 keeps it as a mark before positionals; what follows is no option
-                    break;
                 if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) ||
                     arg[1] == '.')
                     continue;
@@ -206,7 +209,7 @@ int main(int argc, char **argv)
     {
         std::string unknown = unknownCommand(app);
         if (unknown.empty())
-            unknown = unknownOption(app);
+            unknown = unknownOption(app, argc, argv);
         std::cerr << "errt: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << " (see --help)"
                   << std::endl;
         return 2;

@@ -200,7 +200,16 @@ elseif(CASE STREQUAL "config_one_document")
   config(bare.yaml "K_d: 1" "..." "" "# the next document has no ---" "K_d: 2")
   run("--config: .*bare.yaml:6: a second YAML document starts here" plan --map "${MAP}" --start 10.5 17.5 1.5
       --config bare.yaml)
-  # Content the parser could not place in the first document (yaml-cpp dropped it silently).
+  # A UTF-8 byte order mark does not hide the `---` (the parser's offsets skip it).
+  string(ASCII 239 187 191 bom)
+  file(WRITE "${WORK}/bom.yaml" "${bom}K_d: 1\n---\nK_d: 2\n")
+  run("--config: .*bom.yaml:2: a second YAML document starts here" plan --map "${MAP}" --start 10.5 17.5 1.5
+      --config "${WORK}/bom.yaml")
+  # Content the parser could not place in the first document (yaml-cpp dropped it silently), a `...` inside a
+  # block scalar and a `---x` included.
+  config(block.yaml "  a: |" "    ..." "b: 2")
+  run("--config: .*block.yaml:4: invalid YAML: content after the end of the document" plan --map "${MAP}"
+      --start 10.5 17.5 1.5 --config block.yaml)
   config(dedent.yaml "  K_d: 1" "K_nu: 2")
   run("--config: .*dedent.yaml:3: invalid YAML: content after the end of the document \\(check its indentation\\)"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config dedent.yaml)

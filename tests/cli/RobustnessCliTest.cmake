@@ -129,6 +129,9 @@ elseif(CASE STREQUAL "bad_integers")
   run("unknown option '--resolutoin' for 'errt world import' \\(did you mean '--resolution'\\?\\)"
       world import "${WORK}/a.stl" --resolutoin=1)
   run("unknown option '--voids' for 'errt explore' \\(see --help\\)\n" explore --world cave --voids 3 --out "${WORK}/x")
+  run("unknown option '--bogus' for 'errt world'" world --bogus info "${WORK}/a.bt")
+  # After `--` CLI11 may hand the rest to a parent command: its own message, not one naming the wrong command.
+  run("The following argument was not expected: --x" world info "${WORK}/a.bt" -- --x)
   run(ok --version)
   expect_match("${OUT}" "^errt [0-9]+\\.[0-9]+\\.[0-9]+")
   # An option without its value: CLI11 took the next flag as the value (a folder named --no-plots was made, the
