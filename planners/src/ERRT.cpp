@@ -285,7 +285,7 @@ errt::ExplorationParameters errt::ERRT::getExplorationParameters() const
     ExplorationParameters p = exploration_;
     // RRT*'s range: 0 while it is automatic (before setup()); one that its C++ setter took but solve() refuses is
     // not reported (the struct's stays), so that the parameters returned are valid.
-    if (inheritedRange("range", "").accepts(getRange()))
+    if (ExplorationParameters::acceptsRange(getRange()))
         p.range = getRange();
     return p;
 }

@@ -18,25 +18,30 @@
 
 namespace
 {
-    /** The deepest command that the parse reached, and its full name ("errt world import") in @p path. */
-    const CLI::App &deepestCommand(const CLI::App &app, std::string &path)
+    /** The commands the parse reached, from `errt` down to the deepest one. */
+    std::vector<const CLI::App *> parsedCommands(const CLI::App &app)
     {
-        const CLI::App *deepest = &app;
-        path = "errt";
-        while (!deepest->get_subcommands().empty())
-        {
-            deepest = deepest->get_subcommands().front();
-            path += " " + deepest->get_name();
-        }
-        return *deepest;
+        std::vector<const CLI::App *> chain{&app};
+        while (!chain.back()->get_subcommands().empty())
+            chain.push_back(chain.back()->get_subcommands().front());
+        return chain;
+    }
+
+    /** The full name ("errt world import") of the command at @p level of @p chain (parsedCommands()). */
+    std::string commandName(const std::vector<const CLI::App *> &chain, std::size_t level)
+    {
+        std::string name = "errt";
+        for (std::size_t k = 1; k <= level; ++k)
+            name += " " + chain[k]->get_name();
+        return name;
     }
 
     /** "unknown command 'foo' for 'errt world'; expected one of: ..." when the deepest command parsed has
      *  subcommands and the first argument it did not take is not an option; empty otherwise. */
     std::string unknownCommand(const CLI::App &app)
     {
-        std::string path;
-        const CLI::App &deepest = deepestCommand(app, path);
+        const std::vector<const CLI::App *> chain = parsedCommands(app);
+        const CLI::App &deepest = *chain.back();
         const std::vector<std::string> rest = deepest.remaining();
         const auto commands = deepest.get_subcommands([](const CLI::App *) { return true; });
         if (rest.empty() || commands.empty() || rest.front().empty() || rest.front()[0] == '-')
@@ -44,7 +49,8 @@ namespace
         std::string names;
         for (const CLI::App *c : commands)
             names += (names.empty() ? "" : ", ") + c->get_name();
-        return "unknown command '" + rest.front() + "' for '" + path + "'; expected one of: " + names;
+        return "unknown command '" + rest.front() + "' for '" + commandName(chain, chain.size() - 1) +
+               "'; expected one of: " + names;
     }
 
     /**
@@ -61,9 +67,7 @@ namespace
         for (int i = 1; i < argc; ++i)
             if (std::string(argv[i]) == "--")
                 return {};
-        std::vector<const CLI::App *> chain{&app};
-        while (!chain.back()->get_subcommands().empty())
-            chain.push_back(chain.back()->get_subcommands().front());
+        const std::vector<const CLI::App *> chain = parsedCommands(app);
         for (std::size_t level = chain.size(); level-- > 0;)
         {
             const CLI::App &command = *chain[level];
@@ -73,16 +77,13 @@ namespace
                     arg[1] == '.')
                     continue;
                 const std::string name = arg.substr(0, arg.find('='));
-                std::string path = "errt";
-                for (std::size_t k = 1; k <= level; ++k)
-                    path += " " + chain[k]->get_name();
                 // Long options only: a one-letter option is no misspelling of another ('-x' is not '-h').
                 std::vector<std::string> known;
                 for (const CLI::Option *option : command.get_options())
                     for (const std::string &l : option->get_lnames())
                         known.push_back("--" + l);
                 const std::string closest = name.rfind("--", 0) == 0 ? errt::cli::closestName(name, known) : "";
-                return "unknown option '" + name + "' for '" + path + "'" +
+                return "unknown option '" + name + "' for '" + commandName(chain, level) + "'" +
                        (closest.empty() ? "" : " (did you mean '" + closest + "'?)");
             }
         }
