@@ -26,6 +26,7 @@
 #include <errt/mission/VehicleSimulator.h>
 #include <errt/mission/WorldIndex.h>
 #include <errt/nmpc/DynamicsModel.h>
+#include <errt/nmpc/IpoptOptionError.h>
 #include <errt/nmpc/NmpcOptions.h>
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/nmpc/NmpcSummary.h>

@@ -6,6 +6,7 @@
 #include "TextFile.h"
 
 #include <errt/Exception.h>
+#include <errt/nmpc/IpoptOptionError.h>
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/nmpc/UavModel.h>
 
@@ -135,20 +136,18 @@ namespace
                 x0 = Eigen::Map<const Eigen::VectorXd>(args.state.data(), static_cast<Eigen::Index>(args.state.size()));
                 errt::cli::require(x0.allFinite(), "--state: all 8 entries must be finite numbers");
             }
-            // The solver's options are the file's: an option Ipopt does not know, or a value it refuses, names it.
+            // An Ipopt option of the file that Ipopt does not know, or whose value it refuses, names its line.
             std::unique_ptr<errt::NmpcSolver> made;
             try
             {
                 made = std::make_unique<errt::NmpcSolver>(model, config.options);
             }
-            catch (const errt::Exception &e)
+            catch (const errt::IpoptOptionError &e)
             {
-                // Only the file's Ipopt options: the solver's other errors come from the installation.
-                const std::string what = e.what();
-                if (config.options.ipoptOptions.empty() || (what.find("Ipopt option") == std::string::npos &&
-                                                            what.find("rejected an option") == std::string::npos))
+                const auto where = config.ipoptOptionWhere.find(e.option());
+                if (where == config.ipoptOptionWhere.end())
                     throw;
-                throw errt::cli::CliError("--config: " + args.config + ": " + what);
+                throw errt::cli::CliError("--config: " + where->second + ": " + e.what());
             }
             errt::NmpcSolver &solver = *made;
             const errt::NmpcSummary summary = solver.solve(path, x0);

@@ -93,6 +93,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
                      throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
                                     ": use solver.linear_solver (frontal or mumps)");
                  o.ipoptOptions[name] = entry.second.Scalar();
+                 config.ipoptOptionWhere[name] = yamlWhere(s, "solver.ipopt." + name, entry.second);
              }
          }},
     };

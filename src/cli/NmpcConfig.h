@@ -3,6 +3,7 @@
 #include <errt/nmpc/NmpcOptions.h>
 #include <errt/nmpc/UavModel.h>
 
+#include <map>
 #include <string>
 
 namespace YAML
@@ -19,6 +20,11 @@ namespace errt::cli
         NmpcOptions options;
         /** @brief UAV model constants. */
         UavModel::Parameters model;
+        /**
+         * @brief Where each entry of options.ipoptOptions was given ("FILE:LINE: key 'solver.ipopt.NAME'"), to name
+         *        it when Ipopt refuses it (IpoptOptionError).
+         */
+        std::map<std::string, std::string> ipoptOptionWhere;
     };
 
     /**

@@ -101,6 +101,7 @@ std::map<std::string, YAML::Node> errt::cli::parsePlannerConfig(const YAML::Node
             known.insert(known.end(), sections.begin(), sections.end());
             throw CliError(yamlUnknownKey(source, key, entry.first, known));
         }
+        yamlRequireValue(source, key, entry.first, entry.second);
         it->second(entry.second);
         const std::string error = p.validate();
         if (!error.empty())

@@ -288,14 +288,26 @@ void errt::cli::yamlRejectDuplicateKeys(const YAML::Node &node, const std::strin
     }
 }
 
+void errt::cli::yamlRequireValue(const std::string &source, const std::string &key, const YAML::Node &keyNode,
+                                 const YAML::Node &value)
+{
+    // The mark of an empty value is the parser's next token: the next key's line, or past the end of the file.
+    if (value.IsNull())
+        throw CliError(yamlWhere(source, key, keyNode) + ": has no value");
+}
+
 void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                              const YamlHandlers &handlers)
 {
     if (node.IsNull())
         return;
     if (!node.IsMap())
-        throw CliError(source + ": " + (what.empty() ? "the configuration" : "'" + what + "'") +
-                       " must be a map of keys to values");
+    {
+        // A section's line; the top level of a file is the whole file.
+        const bool line = !what.empty() && !node.Mark().is_null();
+        throw CliError(source + (line ? ":" + std::to_string(node.Mark().line + 1) : "") + ": " +
+                       (what.empty() ? "the configuration" : "'" + what + "'") + " must be a map of keys to values");
+    }
     yamlRejectDuplicateKeys(node, source, what);
     for (const auto &entry : node)
     {
@@ -303,6 +315,7 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
         const auto it = handlers.find(key);
         if (it != handlers.end())
         {
+            yamlRequireValue(source, what.empty() ? key : what + "." + key, entry.first, entry.second);
             it->second(entry.second);
             continue;
         }

@@ -54,13 +54,20 @@ namespace errt::cli
      */
     void yamlRejectDuplicateKeys(const YAML::Node &node, const std::string &source, const std::string &what);
 
+    /**
+     * @brief CliError "SOURCE:LINE: key 'KEY': has no value" when @p value is null (`key:` with nothing after it, or
+     * `~`), at the line of @p keyNode: an empty value's own mark is the line of whatever follows it.
+     */
+    void yamlRequireValue(const std::string &source, const std::string &key, const YAML::Node &keyNode,
+                          const YAML::Node &value);
+
     /** @brief One handler per allowed key. */
     using YamlHandlers = std::map<std::string, std::function<void(const YAML::Node &)>>;
     /**
      * @brief Strict map parsing: calls the handler of every key of the map @p node; an unknown key is a CliError
      * naming it and @p source and suggesting the closest known key. @p what names the map in messages and prefixes
      * its keys ("what.key"); empty for the top level of a file. A null @p node (an empty map) calls no handler. A key
-     * given twice is an error (yamlRejectDuplicateKeys()).
+     * given twice is an error (yamlRejectDuplicateKeys()), and so is a key without a value (yamlRequireValue()).
      */
     void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
                       const YamlHandlers &handlers);

@@ -1,6 +1,7 @@
 #include <errt/nmpc/NmpcSolver.h>
 
 #include <errt/Exception.h>
+#include <errt/nmpc/IpoptOptionError.h>
 
 #include "MultipleShootingProblem.h"
 #include "SingleShootingProblem.h"
@@ -463,15 +464,16 @@ private:
         {
             // Set at every solve from NmpcOptions (initialBarrier, warmStartBarrier, warmStartMultipliers).
             if (name == "mu_init" || name == "warm_start_init_point")
-                throw Exception("NmpcSolver: Ipopt option '" + name +
-                                "' is set at every solve; use NmpcOptions::initialBarrier / warmStartBarrier / "
-                                "warmStartMultipliers (YAML solver.initial_barrier, warm_start_barrier, "
-                                "warm_start_multipliers)");
+                throw IpoptOptionError(
+                    name, "NmpcSolver: Ipopt option '" + name +
+                              "' is set at every solve; use NmpcOptions::initialBarrier / warmStartBarrier / "
+                              "warmStartMultipliers (YAML solver.initial_barrier, warm_start_barrier, "
+                              "warm_start_multipliers)");
             // The linear solver decides the MUMPS lock and the parallel solves: only through NmpcOptions.
             if (name == "linear_solver")
-                throw Exception(
-                    "NmpcSolver: Ipopt option 'linear_solver' is set from NmpcOptions::linearSolver "
-                    "(Frontal or Mumps)");
+                throw IpoptOptionError(name,
+                                       "NmpcSolver: Ipopt option 'linear_solver' is set from "
+                                       "NmpcOptions::linearSolver (Frontal or Mumps)");
             ok &= setIpoptOption(name, value);
         }
         if (!ok)
@@ -482,7 +484,7 @@ private:
     {
         Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app_->RegOptions()->GetOption(name);
         if (!Ipopt::IsValid(option))
-            throw Exception("NmpcSolver: unknown Ipopt option '" + name + "'");
+            throw IpoptOptionError(name, "NmpcSolver: unknown Ipopt option '" + name + "'");
         Ipopt::SmartPtr<Ipopt::OptionsList> opts = app_->Options();
         std::istringstream in(value);
         in.imbue(std::locale::classic());  // "0.5" whatever the process's locale
@@ -505,7 +507,7 @@ private:
                 ok = opts->SetStringValue(name, value);
         }
         if (!ok)
-            throw Exception("NmpcSolver: invalid value '" + value + "' for Ipopt option '" + name + "'");
+            throw IpoptOptionError(name, "NmpcSolver: invalid value '" + value + "' for Ipopt option '" + name + "'");
         return true;
     }
 

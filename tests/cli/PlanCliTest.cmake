@@ -150,6 +150,15 @@ elseif(CASE STREQUAL "config_wrong_type")
   config(type.yaml "n_goal: many")
   run("--config: type.yaml:2: key 'n_goal': expected an integer, got 'many'"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config type.yaml)
+  # An empty value is named at its key's line, not at the next key's or past the end.
+  config(empty.yaml "K_d:" "K_nu: 1")
+  run("--config: empty.yaml:2: key 'K_d': has no value\n" plan --map "${MAP}" --start 10.5 17.5 1.5 --config empty.yaml)
+  config(empty_last.yaml "K_nu: 1" "K_d: ~")
+  run("--config: empty_last.yaml:3: key 'K_d': has no value\n" plan --map "${MAP}" --start 10.5 17.5 1.5
+      --config empty_last.yaml)
+  config(empty_mission.yaml "K_nu: 1" "mission:" "  speed:" "" "  time_limit: 100")
+  run("--tuning: .*empty_mission.yaml:4: key 'mission.speed': has no value\n" explore --world "${MAP}"
+      --start 10.5 17.5 1.5 --tuning "${WORK}/empty_mission.yaml")
   config(list.yaml "Q_du: [1, 2]")
   run("--config: list.yaml:2: key 'Q_du': expected a list of 3 numbers or one number"
       plan --map "${MAP}" --start 10.5 17.5 1.5 --config list.yaml)

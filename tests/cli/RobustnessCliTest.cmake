@@ -265,13 +265,22 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/ipopt_print.yaml" "solver:\n  ipopt:\n    print_level: 5\n")
   run("--json: solver.ipopt.print_level \\(5\\) is an Ipopt output option" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/ipopt_print.yaml" --json)
-  # An Ipopt option that Ipopt does not know or whose value it refuses names the file (it did not).
+  # An Ipopt option that Ipopt does not know or whose value it refuses names the file (it did not) and its line.
   file(WRITE "${WORK}/unknown_ipopt.yaml" "solver:\n  ipopt:\n    bogus_option: 3\n")
-  run("--config: .*unknown_ipopt.yaml: NmpcSolver: unknown Ipopt option 'bogus_option'" nmpc
-      --path "${WORK}/line.csv" --config "${WORK}/unknown_ipopt.yaml")
-  file(WRITE "${WORK}/bad_ipopt.yaml" "solver:\n  ipopt:\n    max_iter: abc\n")
-  run("--config: .*bad_ipopt.yaml: NmpcSolver: invalid value 'abc' for Ipopt option 'max_iter'" nmpc
-      --path "${WORK}/line.csv" --config "${WORK}/bad_ipopt.yaml")
+  string(CONCAT expected "--config: .*unknown_ipopt.yaml:3: key 'solver.ipopt.bogus_option': "
+                "NmpcSolver: unknown Ipopt option 'bogus_option'\n")
+  run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/unknown_ipopt.yaml")
+  file(WRITE "${WORK}/bad_ipopt.yaml" "solver:\n  ipopt:\n    tol: 1e-6\n    max_iter: abc\n")
+  string(CONCAT expected "--config: .*bad_ipopt.yaml:4: key 'solver.ipopt.max_iter': "
+                "NmpcSolver: invalid value 'abc' for Ipopt option 'max_iter'\n")
+  run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/bad_ipopt.yaml")
+  # An empty value is named at its key's line (the parser marks it at the next key's).
+  file(WRITE "${WORK}/empty_ipopt.yaml" "solver:\n  ipopt:\n\nn_p: 10\n")
+  run("--config: .*empty_ipopt.yaml:2: key 'solver.ipopt': has no value\n" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/empty_ipopt.yaml")
+  file(WRITE "${WORK}/scalar_solver.yaml" "n_p: 10\nsolver: 3\n")
+  run("--config: .*scalar_solver.yaml:2: 'solver' must be a map of keys to values\n" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/scalar_solver.yaml")
   run("--config: cannot read '.*no_such.yaml'" nmpc --path "${WORK}/line.csv" --config "${WORK}/no_such.yaml")
   # A folder given as the file: named, not a C++ library message ("basic_filebuf::underflow ...").
   run("--config: '.*' is a folder, not a file" nmpc --path "${WORK}/line.csv" --config "${WORK}")

@@ -131,11 +131,11 @@ namespace errt
         int printLevel{0};
         /**
          * @brief Further Ipopt options by name, values as text, applied after the ones above (advanced). An unknown
-         *        name or a malformed value makes NmpcSolver's constructor and setOptions() throw, and setOptions()
-         *        then keeps the previous options; `mu_init` and `warm_start_init_point` are set at every solve
-         *        (initialBarrier, warmStartBarrier, warmStartMultipliers) and refused here, as is `linear_solver`
-         *        (linearSolver: it decides the MUMPS lock and the parallel solves). An option left out of a
-         *        later setOptions() returns to Ipopt's default.
+         *        name or a malformed value makes NmpcSolver's constructor and setOptions() throw IpoptOptionError
+         *        naming the option, and setOptions() then keeps the previous options; `mu_init` and
+         *        `warm_start_init_point` are set at every solve (initialBarrier, warmStartBarrier,
+         *        warmStartMultipliers) and refused here, as is `linear_solver` (linearSolver: it decides the MUMPS
+         *        lock and the parallel solves). An option left out of a later setOptions() returns to Ipopt's default.
          */
         std::map<std::string, std::string> ipoptOptions;
 

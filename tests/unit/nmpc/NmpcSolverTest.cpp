@@ -1,6 +1,7 @@
 #include "NmpcTestPaths.h"
 
 #include <errt/Exception.h>
+#include <errt/nmpc/IpoptOptionError.h>
 #include <errt/nmpc/NmpcSolver.h>
 #include <errt/nmpc/UavModel.h>
 
@@ -307,6 +308,45 @@ TEST(NmpcSolver, BadInputGivesAClearError)
                  errt::Exception);
     // The solver still works after rejected input.
     EXPECT_TRUE(solver.solve({{0, 0, 1}}, x0).succeeded());
+}
+
+TEST(NmpcSolver, AnIpoptOptionItCannotApplyIsNamedByIpoptOptionError)
+{
+    // The option's name, for a caller that read it from a file: unknown, a value Ipopt refuses, set by the solver.
+    const std::vector<std::pair<std::string, std::string>> refused{
+        {"no_such_option", "1"}, {"max_iter", "abc"}, {"tol", "-1"}, {"mu_init", "0.1"}, {"linear_solver", "mumps"}};
+    for (const auto &[name, value] : refused)
+    {
+        errt::NmpcOptions options;
+        options.ipoptOptions["print_level"] = "0";  // accepted, and sorted before or after the refused one
+        options.ipoptOptions[name] = value;
+        try
+        {
+            errt::NmpcSolver solver(uav(), options);
+            ADD_FAILURE() << name << ": " << value << " accepted";
+        }
+        catch (const errt::IpoptOptionError &e)
+        {
+            EXPECT_EQ(e.option(), name) << e.what();
+            EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+        }
+    }
+    // Other invalid options are plain errt::Exception.
+    errt::NmpcOptions horizon;
+    horizon.horizon = 0;
+    horizon.ipoptOptions["print_level"] = "0";
+    try
+    {
+        errt::NmpcSolver solver(uav(), horizon);
+        ADD_FAILURE() << "horizon 0 accepted";
+    }
+    catch (const errt::IpoptOptionError &e)
+    {
+        ADD_FAILURE() << "horizon 0 reported as an Ipopt option: " << e.what();
+    }
+    catch (const errt::Exception &)
+    {
+    }
 }
 
 TEST(NmpcSolver, SetOptionsIsAllOrNothingAndForgetsExtraIpoptOptions)
