@@ -170,3 +170,12 @@ endforeach()
 # installed-package consumer (tests/consumer) is built and run by dev.sh after `cmake --install`, not by ctest.
 add_test(NAME umbrella_header COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/UmbrellaHeaderTest.cmake)
+
+# Every public declaration is documented and the docs' links resolve: Doxygen warns of nothing
+# (tests/docs/DoxygenWarningsTest.cmake). Doxygen is one of the project's packages (dev.sh).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  add_test(NAME docs_doxygen_no_warnings COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
+    -DDOXYFILE=${PROJECT_BINARY_DIR}/docs/Doxyfile.docs -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenWarningsTest.cmake)
+  set_tests_properties(docs_doxygen_no_warnings PROPERTIES LABELS docs)
+endif()

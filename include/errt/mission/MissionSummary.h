@@ -50,8 +50,13 @@ namespace errt
         double planningTimeP50{0.0};     ///< median wall-clock time of a call [s]
         double planningTimeP95{0.0};     ///< 95th percentile [s]
         double planningTimeMax{0.0};     ///< slowest call [s]
-        /** @brief Wall-clock seconds of each planner stage, summed over the calls. */
-        double stageGoals{0.0}, stageTree{0.0}, stageImprove{0.0}, stageGain{0.0}, stageNmpc{0.0}, stageSelect{0.0};
+        // Wall-clock seconds of each planner stage, summed over the calls (ExplorationProblem::StageTimes).
+        double stageGoals{0.0};     ///< map snapshot, visibility index and goal generation [s]
+        double stageTree{0.0};      ///< tree growth [s]
+        double stageImprove{0.0};   ///< candidate extraction and trajectory improvement [s]
+        double stageGain{0.0};      ///< information gain [s]
+        double stageNmpc{0.0};      ///< NMPC solves [s]
+        double stageSelect{0.0};    ///< bounds, ordering and choice [s]
         std::size_t collisions{0};  ///< contacts with the ground truth (0 unless Outcome::Collision)
     };
 
