@@ -20,7 +20,7 @@ target_include_directories(fuzz_octree_file PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set(ERRT_CLI_DIR ${PROJECT_SOURCE_DIR}/src/cli)
 errt_add_fuzzer(fuzz_planner_config FuzzPlannerConfig.cpp ${ERRT_CLI_DIR}/PlannerConfig.cpp
   ${ERRT_CLI_DIR}/YamlFields.cpp ${ERRT_CLI_DIR}/TextFile.cpp ${ERRT_CLI_DIR}/MissionConfig.cpp
-  ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/ClosestName.cpp)
+  ${ERRT_CLI_DIR}/CliError.cpp ${ERRT_CLI_DIR}/ClosestName.cpp ${ERRT_CLI_DIR}/NmpcConfig.cpp)
 target_include_directories(fuzz_planner_config PRIVATE ${ERRT_CLI_DIR} ${PROJECT_SOURCE_DIR}/src
                                                    ${PROJECT_BINARY_DIR}/src/cli/generated)
 target_link_libraries(fuzz_planner_config PRIVATE yaml-cpp)
