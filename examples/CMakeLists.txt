@@ -1,5 +1,7 @@
 # Example programs: each one shows one way to use errt. With the tests, each is also run by ctest: it must exit with
-# 0 and print what it is about (the regex).
+# 0 and print what it is about (the regex). They are built with the project; a program of your own finds the
+# installed package instead: `find_package(errt CONFIG REQUIRED)` and `target_link_libraries(app PRIVATE errt::errt)`
+# (README, tests/consumer).
 function(errt_add_example name source expect)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE errt::errt errt_build_options)

@@ -18,8 +18,9 @@ int main()
     errt::ExplorationMission mission(world, options);
 
     const errt::MissionSummary s = mission.run([](const errt::MissionLog &log, const errt::MissionSummary &now) {
-        std::cout << "plan " << log.plans.size() << " at t = " << now.missionTime << " s: coverage "
-                  << 100.0 * now.coverageFinal << " %\n";
+        // The summary so far: mission time after this call's charge, coverage, distance, calls, ...
+        std::cout << "after plan " << log.plans.size() << ": t = " << now.missionTime << " s, coverage "
+                  << 100.0 * now.coverageFinal << " %, " << now.distance << " m flown\n";
     });
     std::cout << "outcome: " << errt::toString(s.outcome) << " (" << s.message << ")\n"
               << "coverage " << 100.0 * s.coverageFinal << " % of " << s.discoverableVoxels

@@ -1,5 +1,6 @@
 // One exploration plan (the paper's Algorithm 3): on the built-in cave, about 30 % explored, plan from the start
-// with the paper's Table I parameters and print every candidate and the selected path.
+// with the paper's Table I parameters and print every evaluated candidate (reached, with a path that leaves the
+// start) and the selected path.
 #include <errt/errt.h>
 
 #include <octomap/OcTree.h>

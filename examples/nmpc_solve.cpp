@@ -23,8 +23,7 @@ int main()
     auto model = std::make_shared<errt::UavModel>();  // the paper's 8-state UAV model, default constants
     errt::NmpcSolver solver(model);                   // n_p = 50, Ts = 0.5 s (the paper's), default weights
 
-    Eigen::VectorXd hover = Eigen::VectorXd::Zero(model->getStateDimension());  // hovering at the first point
-    hover.head<3>() = Eigen::Vector3d(0.0, 0.0, 1.5);
+    const Eigen::VectorXd hover = model->restState(Eigen::Vector3d(0.0, 0.0, 1.5));  // at rest at the first point
 
     for (const auto &[name, turn] : {std::pair<const char *, int>{"straight", 1000}, {"90-degree turn", 10}})
     {
@@ -32,6 +31,9 @@ int main()
         std::cout << name << ": " << s.briefReport() << "\n";
         std::cout << "  J_a = " << s.actuationCost << ", first input [T, phi_ref, theta_ref] = ["
                   << s.inputs.front().transpose() << "]\n";
+        std::cout << "  predicted position after " << s.states.size() - 1 << " steps: ("
+                  << s.states.back().head<3>().transpose() << "), path end (" << path(20, turn).back().transpose()
+                  << ")\n";
     }
     return 0;
 }

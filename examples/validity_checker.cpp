@@ -1,7 +1,10 @@
 // Drop-in OMPL collision checking on an OctoMap: load (or build) a map, plug errt's validity checker and
 // motion validator into a SpaceInformation, and query states and motions.
 //
-//   example_validity_checker [MAP.bt]
+//   example_validity_checker [MAP.bt [X Y Z]]
+//
+// X Y Z is the state to check (default: 1 m inside the map's lower corner, 1.25 m up, which suits the built-in room);
+// the motion goes from it along x to 1 m inside the map's far side.
 #include <errt/errt.h>
 
 #include <octomap/OcTree.h>
@@ -9,11 +12,18 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 int main(int argc, char **argv)
 {
+    if (argc != 1 && argc != 2 && argc != 5)
+    {
+        std::cerr << "usage: " << argv[0] << " [MAP.bt [X Y Z]]\n";
+        return 2;
+    }
     std::shared_ptr<octomap::OcTree> tree;
     if (argc > 1)
     {
@@ -57,9 +67,20 @@ int main(int argc, char **argv)
               << " m: " << map.count(errt::VoxelState::Free) << " free, " << map.count(errt::VoxelState::Occupied)
               << " occupied, " << map.count(errt::VoxelState::Unknown) << " unknown voxels\n";
 
+    std::vector<double> start{lo[0] + 1.0, lo[1] + 1.0, lo[2] + 1.25};
+    for (int i = 0; argc == 5 && i < 3; ++i)
+    {
+        char *end = nullptr;
+        start[static_cast<std::size_t>(i)] = std::strtod(argv[2 + i], &end);
+        if (end == argv[2 + i] || *end != '\0')
+        {
+            std::cerr << "not a number: " << argv[2 + i] << "\n";
+            return 2;
+        }
+    }
     ompl::base::ScopedState<> a(si), b(si);
-    a = std::vector<double>{lo[0] + 1.0, lo[1] + 1.0, lo[2] + 1.25};
-    b = std::vector<double>{hi[0] - 1.0, lo[1] + 1.0, lo[2] + 1.25};
+    a = start;
+    b = std::vector<double>{hi[0] - 1.0, start[1], start[2]};
     std::cout << "start valid: " << si->isValid(a.get()) << ", clearance "
               << si->getStateValidityChecker()->clearance(a.get()) << " m\n";
     std::cout << "straight motion valid: " << si->checkMotion(a.get(), b.get()) << "\n";

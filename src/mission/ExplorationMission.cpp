@@ -180,6 +180,19 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, con
     };
 
     std::vector<double> callTimes;  // wall-clock seconds of each planning call
+    // The summary's running figures: for the progress callback after each call, and at the end.
+    const auto updateFigures = [&] {
+        summary.coverageFinal = discovery_->coverage();
+        summary.discoveredVoxels = discovery_->discoveredCount();
+        summary.knownVoxels = discovery_->knownCount();
+        summary.missionTime = missionTime();
+        summary.flightTime = vehicle.time();
+        summary.chargedPlanningTime = charged;
+        summary.distance = vehicle.distance();
+        summary.planningTimeP50 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.5);
+        summary.planningTimeP95 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.95);
+        summary.planningTimeMax = callTimes.empty() ? 0.0 : *std::max_element(callTimes.begin(), callTimes.end());
+    };
     // What ran when an exception came (for the Error outcome's message).
     enum class Activity
     {
@@ -319,9 +332,7 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, con
             sampleCoverage();
             if (progress)
             {
-                summary.coverageFinal = discovery_->coverage();
-                summary.missionTime = missionTime();
-                summary.distance = vehicle.distance();
+                updateFigures();
                 activity = Activity::Progress;
                 progress(log_, summary);
                 activity = Activity::Simulation;
@@ -416,16 +427,7 @@ errt::MissionSummary errt::ExplorationMission::run(const Progress &progress, con
         summary.message = out.str();
     }
 
-    summary.coverageFinal = discovery_->coverage();
-    summary.discoveredVoxels = discovery_->discoveredCount();
-    summary.knownVoxels = discovery_->knownCount();
-    summary.missionTime = missionTime();
-    summary.flightTime = vehicle.time();
-    summary.chargedPlanningTime = charged;
-    summary.distance = vehicle.distance();
-    summary.planningTimeP50 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.5);
-    summary.planningTimeP95 = callTimes.empty() ? 0.0 : detail::nearestRank(callTimes, 0.95);
-    summary.planningTimeMax = callTimes.empty() ? 0.0 : *std::max_element(callTimes.begin(), callTimes.end());
+    updateFigures();
     sampleCoverage();
     return summary;
 }

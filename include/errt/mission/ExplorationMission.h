@@ -40,7 +40,11 @@ namespace errt
     class ExplorationMission
     {
     public:
-        /** @brief Called after every planning call with the log so far and the summary so far. */
+        /**
+         * @brief Called after every planning call with the log so far and the summary so far: every count and figure
+         * up to that call. The outcome and its message are set when the mission ends (until then the outcome is
+         * MissionSummary's default).
+         */
         using Progress = std::function<void(const MissionLog &, const MissionSummary &)>;
         /**
          * @brief Asked between control steps and between planning calls: true ends the mission as Stopped, with

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -233,6 +235,41 @@ TEST(ExplorationMission, AStopRequestEndsTheMissionWithWhatItHasSoFar)
     EXPECT_GT(none.coverageFinal, 0.0);  // what the start sees
     EXPECT_EQ(at.log().coverage.size(), 1u);
     EXPECT_EQ(at.log().trajectory.size(), 1u);
+}
+
+TEST(ExplorationMission, TheProgressCallbackSeesEveryFigureSoFar)
+{
+    // Each callback's summary holds the figures up to that call (flight time, known voxels, charged time and the
+    // call times were those of the start until the end: 0).
+    errt::ExplorationMission mission(twoRooms(), fastOptions());
+    std::vector<errt::MissionSummary> seen;
+    const errt::MissionSummary end =
+        mission.run([&](const errt::MissionLog &, const errt::MissionSummary &now) { seen.push_back(now); });
+    ASSERT_EQ(end.outcome, errt::MissionSummary::Outcome::Complete) << end.message;
+    ASSERT_EQ(seen.size(), end.planningCalls);
+    ASSERT_GE(seen.size(), 3u);
+    for (std::size_t k = 0; k < seen.size(); ++k)
+    {
+        const errt::MissionSummary &now = seen[k];
+        SCOPED_TRACE("call " + std::to_string(k + 1));
+        EXPECT_EQ(now.planningCalls, k + 1);
+        EXPECT_GT(now.knownVoxels, 0u);
+        EXPECT_GT(now.discoveredVoxels, 0u);
+        EXPECT_NEAR(now.chargedPlanningTime, 0.1 * static_cast<double>(k + 1), 1e-9);
+        EXPECT_NEAR(now.missionTime, now.flightTime + now.chargedPlanningTime, 1e-9);
+        EXPECT_GT(now.planningTimeMax, 0.0);
+        EXPECT_LE(now.planningTimeP50, now.planningTimeMax);
+        if (k > 0)
+        {
+            EXPECT_GE(now.flightTime, seen[k - 1].flightTime);
+            EXPECT_GE(now.knownVoxels, seen[k - 1].knownVoxels);
+        }
+    }
+    EXPECT_GT(seen[1].flightTime, 0.0);  // the first path was flown before the second call
+    // The last call finds nothing left: its figures are the end's.
+    EXPECT_EQ(seen.back().knownVoxels, end.knownVoxels);
+    EXPECT_EQ(seen.back().flightTime, end.flightTime);
+    EXPECT_EQ(seen.back().planningTimeMax, end.planningTimeMax);
 }
 
 TEST(ExplorationMission, AnExceptionEndsTheMissionAsAnErrorWithWhatItHasSoFar)
