@@ -74,7 +74,8 @@ double errt::MultiGoalRegion::getGoalRadius(std::size_t i) const
 
 bool errt::MultiGoalRegion::isInGoal(const ob::State *state, std::size_t i) const
 {
-    return i < goals_.size() && si_->distance(state, goals_[i]) <= radii_[i];
+    checkIndex(i);
+    return si_->distance(state, goals_[i]) <= radii_[i];
 }
 
 std::vector<std::size_t> errt::MultiGoalRegion::satisfiedGoals(const ob::State *state) const

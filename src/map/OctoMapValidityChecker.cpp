@@ -6,7 +6,9 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -21,7 +23,8 @@ errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInfo
         throw Exception("OctoMapValidityChecker: robot radius must be finite and > 0, got " + numberText(robotRadius));
     PlanningMap::Options options;
     options.robotRadius = robotRadius;
-    map_ = std::make_shared<const PlanningMap>(std::move(tree), spaceBounds(), options);
+    map_ =
+        std::make_shared<const PlanningMap>(std::move(tree), position_.positionBounds(*si_->getStateSpace()), options);
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 
@@ -32,24 +35,9 @@ errt::OctoMapValidityChecker::OctoMapValidityChecker(const ompl::base::SpaceInfo
     if (!map_)
         throw Exception("OctoMapValidityChecker: the planning map is null");
     // A map over other bounds than the space's: a state must lie inside both.
-    space_ = spaceBounds();
+    space_ = position_.positionBounds(*si_->getStateSpace());
     spaceIsNotMap_ = space_.min != map_->bounds().min || space_.max != map_->bounds().max;
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
-}
-
-errt::Bounds errt::OctoMapValidityChecker::spaceBounds() const
-{
-    const auto &space = si_->getStateSpace();
-    const ompl::base::RealVectorBounds &b = position_.kind() == StatePosition::Kind::SE3
-                                                ? space->as<ompl::base::SE3StateSpace>()->getBounds()
-                                                : space->as<ompl::base::RealVectorStateSpace>()->getBounds();
-    Bounds bounds;
-    for (int i = 0; i < 3; ++i)
-    {
-        bounds.min[i] = b.low.at(i);
-        bounds.max[i] = b.high.at(i);
-    }
-    return bounds;
 }
 
 bool errt::OctoMapValidityChecker::isValid(const ompl::base::State *state) const
@@ -60,7 +48,16 @@ bool errt::OctoMapValidityChecker::isValid(const ompl::base::State *state) const
 
 double errt::OctoMapValidityChecker::clearance(const ompl::base::State *state) const
 {
-    return map_->distanceToBlocked(position_.position(state)) - map_->robotRadius();
+    const Eigen::Vector3d p = position_.position(state);
+    // Outside the bounds the state is invalid: minus its distance to them, whatever the voxels around it.
+    double outside = map_->bounds().distanceOutside(p);
+    if (spaceIsNotMap_)
+        outside = std::max(outside, space_.distanceOutside(p));
+    if (std::isnan(outside))
+        return -std::numeric_limits<double>::infinity();
+    if (outside > 0.0)
+        return -outside;
+    return map_->distanceToBlocked(p) - map_->robotRadius();
 }
 
 void errt::OctoMapValidityChecker::rebuild(const PlanningMap::Options &options)

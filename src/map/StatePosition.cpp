@@ -39,3 +39,17 @@ void errt::StatePosition::setPosition(ompl::base::State *state, const Eigen::Vec
     v[1] = p.y();
     v[2] = p.z();
 }
+
+errt::Bounds errt::StatePosition::positionBounds(const ompl::base::StateSpace &space) const
+{
+    const ompl::base::RealVectorBounds &b = kind_ == Kind::SE3
+                                                ? space.as<ompl::base::SE3StateSpace>()->getBounds()
+                                                : space.as<ompl::base::RealVectorStateSpace>()->getBounds();
+    Bounds bounds;
+    for (int i = 0; i < 3; ++i)
+    {
+        bounds.min[i] = b.low.at(static_cast<std::size_t>(i));
+        bounds.max[i] = b.high.at(static_cast<std::size_t>(i));
+    }
+    return bounds;
+}

@@ -8,6 +8,7 @@
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si)
     : ompl::base::MotionValidator(si),
       position_(*si->getStateSpace()),
+      space_(position_.positionBounds(*si->getStateSpace())),
       checker_(std::dynamic_pointer_cast<const OctoMapValidityChecker>(si->getStateValidityChecker()))
 {
     if (!checker_)
@@ -18,7 +19,10 @@ errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformat
 
 errt::VoxelMotionValidator::VoxelMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                  std::shared_ptr<const PlanningMap> map)
-    : ompl::base::MotionValidator(si), position_(*si->getStateSpace()), map_(std::move(map))
+    : ompl::base::MotionValidator(si),
+      position_(*si->getStateSpace()),
+      space_(position_.positionBounds(*si->getStateSpace())),
+      map_(std::move(map))
 {
     if (!map_)
         throw Exception("VoxelMotionValidator: the planning map is null");
@@ -32,7 +36,7 @@ const std::shared_ptr<const errt::PlanningMap> &errt::VoxelMotionValidator::getM
 bool errt::VoxelMotionValidator::segmentValid(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
 {
     const PlanningMap &map = *getMap();
-    return map.inBounds(b) && map.isSegmentFree(a, b);
+    return space_.contains(b) && map.inBounds(b) && map.isSegmentFree(a, b);
 }
 
 bool errt::VoxelMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

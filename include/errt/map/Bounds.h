@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+
 namespace errt
 {
     /** @brief Axis-aligned box in world coordinates, e.g. the paper's V_map. */
@@ -17,6 +19,14 @@ namespace errt
         bool contains(const Eigen::Vector3d &p) const
         {
             return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+        }
+
+        /** @brief Euclidean distance from @p p to the closed box: 0 inside it (NaN for a non-finite @p p). */
+        double distanceOutside(const Eigen::Vector3d &p) const
+        {
+            if (!p.allFinite())
+                return std::numeric_limits<double>::quiet_NaN();
+            return (min - p).cwiseMax(p - max).cwiseMax(Eigen::Vector3d::Zero()).norm();
         }
 
         /** @brief Edge lengths of the box. */

@@ -47,7 +47,11 @@ namespace errt
         /** @brief Valid iff inside the bounds (the space's and the map's) and the robot sphere is clear. */
         bool isValid(const ompl::base::State *state) const override;
 
-        /** @brief Distance from the robot sphere to the nearest blocked voxel (negative: penetration depth). */
+        /**
+         * @brief Distance from the robot sphere to the nearest blocked voxel (negative: penetration depth; +infinity
+         * when no voxel is blocked). For a state outside the bounds, minus its distance to them (< 0, as for every
+         * invalid state); -infinity for a non-finite position.
+         */
         double clearance(const ompl::base::State *state) const override;
 
         /**
@@ -69,7 +73,6 @@ namespace errt
 
     private:
         void rebuild(const PlanningMap::Options &options);
-        Bounds spaceBounds() const;
 
         StatePosition position_;
         std::shared_ptr<const PlanningMap> map_;

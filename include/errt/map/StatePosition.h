@@ -1,5 +1,7 @@
 #pragma once
 
+#include <errt/map/Bounds.h>
+
 #include <ompl/base/State.h>
 #include <ompl/base/StateSpace.h>
 
@@ -30,6 +32,9 @@ namespace errt
 
         /** @brief Set the position of @p state (SE3 rotation is left unchanged). */
         void setPosition(ompl::base::State *state, const Eigen::Vector3d &p) const;
+
+        /** @brief The position bounds of @p space, the space this was built for (its RealVector or SE3 bounds). */
+        Bounds positionBounds(const ompl::base::StateSpace &space) const;
 
         /** @brief The kind of space resolved at construction. */
         Kind kind() const { return kind_; }

@@ -15,9 +15,10 @@ namespace errt
     /**
      * @brief Exact OMPL motion validator for a sphere swept along a straight segment on a PlanningMap.
      *
-     * A motion is valid iff its end state is inside the bounds and the capsule swept by the robot sphere from
-     * the start to the end position touches no blocked voxel (the bounds are convex, so the whole segment is
-     * inside them). The start state is assumed valid, as OMPL does. OMPL's valid/invalid counters are kept.
+     * A motion is valid iff its end state is inside the bounds (the map's and the state space's, as
+     * OctoMapValidityChecker checks them; the space's are read at construction) and the capsule swept by the robot
+     * sphere from the start to the end position touches no blocked voxel (the bounds are convex, so the whole
+     * segment is inside them). The start state is assumed valid, as OMPL does. OMPL's valid/invalid counters are kept.
      */
     class VoxelMotionValidator : public ompl::base::MotionValidator
     {
@@ -51,6 +52,7 @@ namespace errt
         bool segmentValid(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
 
         StatePosition position_;
+        Bounds space_;                                           ///< the state space's position bounds
         std::shared_ptr<const OctoMapValidityChecker> checker_;  ///< followed when built from it, else null
         std::shared_ptr<const PlanningMap> map_;                 ///< the explicit map, else null
     };

@@ -67,7 +67,8 @@ namespace errt
         double pathTimeoutFactor{3.0};
         /** @brief Reference-tracking controller. */
         PathFollower::Options follower;
-        /** @brief Simulated vehicle (integration step, localisation noise, body radius). */
+        /** @brief Simulated vehicle (integration step, localisation noise, body radius); its seed is not used: the
+         * noise is seeded with the mission's seed. */
         VehicleSimulator::Options vehicle;
         /** @brief Seed of the whole mission: call k of the planner uses a seed
          * derived from seed and k (docs/missions.md), the noise uses seed. */

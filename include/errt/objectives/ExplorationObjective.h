@@ -41,7 +41,8 @@ namespace errt
      * (nu = InformationGain of the path's state positions; J_a from a solve that starts from the solver's default
      * guess, its warm start cleared first). ERRT with this objective in its problem definition and no candidate
      * evaluator uses these totals to select (see ERRT), and the reported solution carries the total
-     * (PlannerSolution::setOptimized). The weights are the components' weights (getObjectiveWeight()).
+     * (PlannerSolution::setOptimized). The weights are the components' weights (getObjectiveWeight()), fixed at
+     * construction.
      *
      * Not thread-safe: one NMPC solver.
      */
@@ -81,6 +82,13 @@ namespace errt
         ExplorationObjective(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const InformationGain> gain,
                              NmpcSolverPtr solver, const Eigen::VectorXd &state, double kD = 1.0, double kNu = 1.0,
                              double kA = 1.0);
+
+        /**
+         * @brief Not available: the weights are fixed at construction (validated there, and the gain component holds
+         * its own K_nu). Build another objective for other weights. (Through a MultiOptimizationObjective pointer
+         * the base's setter is still reachable; its effect on this objective is undefined.)
+         */
+        void setObjectiveWeight(unsigned int index, double weight) = delete;
 
         /** @brief K_d (weight of component 0). */
         double getDistanceWeight() const { return getObjectiveWeight(0); }

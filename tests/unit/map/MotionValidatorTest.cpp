@@ -2,6 +2,7 @@
 
 #include <errt/Exception.h>
 #include <errt/map/OctoMapValidityChecker.h>
+#include <errt/map/PlanningMap.h>
 #include <errt/map/VoxelMotionValidator.h>
 
 #include <ompl/base/ScopedState.h>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace ob = ompl::base;
 
@@ -98,6 +100,37 @@ TEST(VoxelMotionValidator, EndOutsideBoundsOrNaN)
     EXPECT_FALSE(f.check({1.0, 1.0, 1.5}, {1.0, 1.0, 3.5}));
     EXPECT_FALSE(f.check({1.0, 1.0, 1.5}, {1.0, std::nan(""), 1.5}));
     EXPECT_TRUE(f.check({1.0, 1.0, 1.5}, {2.0, 2.0, 1.5}));
+}
+
+TEST(VoxelMotionValidator, AMapOverLargerBoundsStillKeepsTheSpaceBounds)
+{
+    // The map covers [0, 8]^2 x [0, 3], the space only [0, 4]^3: a motion ending at x = 6 is refused, as the checker
+    // refuses its end state (it was valid with a map given explicitly, or a checker given one).
+    auto tree = errt::test::makeTree(1.0);
+    errt::test::fillBox(*tree, {0, 0, 0}, {8, 8, 3}, false);
+    errt::Bounds mapBounds;
+    mapBounds.max = Eigen::Vector3d(8, 8, 3);
+    errt::PlanningMap::Options options;
+    options.robotRadius = 0.4;
+    const auto map = std::make_shared<const errt::PlanningMap>(tree, mapBounds, options);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(0.0, 4.0);
+    const auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<errt::OctoMapValidityChecker>(si, map));
+    const errt::VoxelMotionValidator explicitMap(si, map), followed(si);
+    ob::ScopedState<ob::RealVectorStateSpace> a(si), b(si), c(si);
+    a = std::vector<double>{1.0, 1.0, 1.5};
+    b = std::vector<double>{6.0, 1.0, 1.5};
+    c = std::vector<double>{3.5, 1.0, 1.5};
+    EXPECT_FALSE(si->isValid(b.get()));
+    for (const errt::VoxelMotionValidator *mv : {&explicitMap, &followed})
+    {
+        EXPECT_FALSE(mv->checkMotion(a.get(), b.get()));
+        EXPECT_TRUE(mv->checkMotion(a.get(), c.get()));
+        std::pair<ob::State *, double> last{c.get(), -1.0};
+        EXPECT_FALSE(mv->checkMotion(a.get(), b.get(), last));
+        EXPECT_NEAR(last.second, 3.0 / 5.0, 1e-5);  // x = 4, the space's face
+    }
 }
 
 TEST(VoxelMotionValidator, NeedsAnOctoMapChecker)

@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace ob = ompl::base;
 
 namespace
@@ -47,8 +50,14 @@ TEST(OctoMapValidityChecker, RealVectorStates)
     EXPECT_NEAR(checker->clearance(s.get()), 0.01, 1e-12);
     s[0] = std::nan("");
     EXPECT_FALSE(checker->isValid(s.get()));
+    EXPECT_EQ(checker->clearance(s.get()), -std::numeric_limits<double>::infinity());
     s[0] = -1.0;  // outside the state space bounds
     EXPECT_FALSE(checker->isValid(s.get()));
+    // Minus the distance to the bounds (it was the distance to the wall, 5.6 m, as if the state were valid).
+    EXPECT_NEAR(checker->clearance(s.get()), -1.0, 1e-12);
+    s[0] = -3.0;
+    s[2] = 8.0;
+    EXPECT_NEAR(checker->clearance(s.get()), -std::hypot(3.0, 2.0), 1e-12);
 }
 
 TEST(OctoMapValidityChecker, AGivenMapOverLargerBoundsStillKeepsTheSpaceBounds)
@@ -70,8 +79,10 @@ TEST(OctoMapValidityChecker, AGivenMapOverLargerBoundsStillKeepsTheSpaceBounds)
     EXPECT_TRUE(map->isSphereFree(Eigen::Vector3d(4.5, 3.0, 3.0)));
     EXPECT_FALSE(si->satisfiesBounds(s.get()));
     EXPECT_FALSE(checker.isValid(s.get()));
+    EXPECT_NEAR(checker.clearance(s.get()), -0.5, 1e-12);  // outside the space, inside the map
     s[0] = 3.0;
     EXPECT_TRUE(checker.isValid(s.get()));
+    EXPECT_GT(checker.clearance(s.get()), 0.0);
     // A map over exactly the space's bounds: the same answers.
     errt::Bounds spaceBounds;
     spaceBounds.min = Eigen::Vector3d::Zero();

@@ -115,6 +115,7 @@ TEST(MultiGoalRegion, RejectsBadInput)
     EXPECT_EQ(region.getGoalCount(), 0u);
     EXPECT_THROW(region.getGoal(0), errt::Exception);
     EXPECT_THROW(region.getGoalRadius(0), errt::Exception);
+    EXPECT_THROW(region.isInGoal(ok.get(), 0), errt::Exception);  // it was false, unlike getGoal()
     try
     {
         region.addGoal(ok.get(), -2.0);

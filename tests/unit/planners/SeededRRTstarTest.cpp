@@ -1,9 +1,12 @@
+#include <errt/Exception.h>
 #include <errt/planners/SeededRRTstar.h>
+#include <errt/planners/SeededRealVectorSampler.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <gtest/gtest.h>
 
@@ -51,4 +54,22 @@ TEST(SeededRRTstar, ProgressPropertiesReportRRTstarsCountersAsItsOwnText)
 
     planner.clear();
     EXPECT_EQ(iterations(), "0");
+}
+
+TEST(SeededRealVectorSampler, SeedsOnlyARealVectorSpace)
+{
+    // The sampler reads a RealVectorStateSpace: on SE3 it would read a compound state as a vector.
+    EXPECT_THROW(errt::SeededRealVectorSampler::seedSpace(std::make_shared<ompl::base::SE3StateSpace>(), 1),
+                 errt::Exception);
+    EXPECT_THROW(errt::SeededRealVectorSampler::seedSpace(nullptr, 1), errt::Exception);
+    // Two samplers of a seeded space draw the same states.
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    errt::SeededRealVectorSampler::seedSpace(space, 5);
+    const auto a = space->allocStateSampler(), b = space->allocStateSampler();
+    ompl::base::ScopedState<ompl::base::RealVectorStateSpace> x(space), y(space);
+    a->sampleUniform(x.get());
+    b->sampleUniform(y.get());
+    EXPECT_EQ(x[0], y[0]);
+    EXPECT_EQ(x[1], y[1]);
 }

@@ -94,7 +94,11 @@ namespace errt
         using TerminableEvaluator =
             std::function<void(std::vector<Candidate> &, const ompl::base::PlannerTerminationCondition &)>;
 
-        /** @brief The planner on @p si. */
+        /**
+         * @brief The planner on @p si, with ExplorationParameters' defaults except the range: as a drop-in RRT*, it
+         * keeps RRT*'s automatic range (0.2 of the space's extent, at setup()) until setRange() or
+         * setExplorationParameters() sets one (ExplorationProblem sets the struct's 1.5 m).
+         */
         explicit ERRT(const ompl::base::SpaceInformationPtr &si);
 
         ~ERRT() override;

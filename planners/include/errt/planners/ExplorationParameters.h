@@ -23,8 +23,9 @@ namespace errt
      *
      * Every bound is a closed interval; errt::ERRT declares each member as an OMPL parameter (names in the
      * comments) whose range suggestion "lo:step:hi" is exactly that interval (a test checks it), so
-     * ompl::tools::Benchmark and Planner::params() see the same values that validate() accepts. validate() names
-     * the first bad parameter by its paper name.
+     * ompl::tools::Benchmark and Planner::params() see the same values that validate() accepts. The exception is
+     * `range`, which is not an interval (acceptsRange(): 0, or finite and >= kMinRange); its suggestion is
+     * "0.:0.01:1000.". validate() names the first bad parameter by its paper name.
      */
     struct ExplorationParameters
     {

@@ -57,7 +57,8 @@ namespace errt
         /** @brief Radius of goal @p i. @throws errt::Exception if @p i >= N. */
         double getGoalRadius(std::size_t i) const;
 
-        /** @brief Whether @p state lies inside goal @p i's ball (distance <= radius). */
+        /** @brief Whether @p state lies inside goal @p i's ball (distance <= radius); throws errt::Exception for an
+         * index out of range, as getGoal() does. */
         bool isInGoal(const ompl::base::State *state, std::size_t i) const;
 
         /** @brief Indices (ascending) of the goals whose ball contains @p state. */
