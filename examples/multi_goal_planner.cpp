@@ -58,8 +58,10 @@ int main()
 
     std::cout << "status: " << status.asString() << "\n";
     for (const errt::Candidate &c : planner->getCandidates())
-        std::cout << "goal " << c.goal << ": " << (c.reached ? "reached" : "not reached") << ", length " << c.length
-                  << " m\n";
+        if (c.reached)
+            std::cout << "goal " << c.goal << ": reached, length " << c.length << " m\n";
+        else
+            std::cout << "goal " << c.goal << ": not reached\n";
     std::cout << "selected: goal " << planner->getSelected() << "\n";
     return status == ompl::base::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
 }

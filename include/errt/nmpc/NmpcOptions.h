@@ -76,7 +76,8 @@ namespace errt
         Eigen::VectorXd inputWeights;
         /** @brief Diagonal of the input-rate weight Q_du (n_u entries, each >= 0; Q_u + Q_du > 0). */
         Eigen::VectorXd inputRateWeights;
-        /** @brief Reference input u_ref (n_u entries, within the bounds). */
+        /** @brief Reference input u_ref (n_u entries, within the bounds). The default is the UAV's hover at the
+         * default gravity, (9.81, 0, 0): with another UavModel gravity, set it to UavModel::hoverInput(). */
         Eigen::VectorXd inputReference;
         /** @brief The input applied before the horizon, u_{-1}; empty means u_ref. */
         Eigen::VectorXd previousInput;

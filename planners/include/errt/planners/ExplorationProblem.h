@@ -132,8 +132,9 @@ namespace errt
          * least one reached candidate is improved, the others are marked Candidate::interrupted) and the NMPC
          * stage (checked before each round of solves after the first one; the unsolved candidates that could still
          * have won are marked interrupted, and the best solved one is selected).
-         * @throws errt::Exception for a null or empty tree, invalid bounds, a state of the wrong size or not
-         * finite, or invalid parameters (the message names the parameter).
+         * @throws errt::Exception for a null or empty tree, invalid bounds, bounds that hold no known voxel of the
+         * tree, a grid of more than PlanningMap::kMaxVoxels voxels, a state of the wrong size or not finite, or
+         * invalid parameters (the message names the parameter).
          */
         Result solve(std::shared_ptr<const octomap::OcTree> tree, const Bounds &bounds, const Eigen::VectorXd &state,
                      const Parameters &parameters,
@@ -154,13 +155,15 @@ namespace errt
             /** @brief Space information (RealVectorStateSpace(3), OctoMapValidityChecker, VoxelMotionValidator),
              * start, the MultiGoalRegion and the ExplorationObjective; no planner set. */
             std::shared_ptr<ompl::geometric::SimpleSetup> simpleSetup;
-            std::shared_ptr<const PlanningMap> map;              ///< the snapshot at g_res
-            std::shared_ptr<const SensorVisibility> visibility;  ///< lidar model (r_s, theta_s, l_s) on the snapshot
-            std::shared_ptr<const InformationGain> gain;         ///< nu of paths
-            std::shared_ptr<MultiGoalRegion> goalRegion;         ///< the goals (null unless ready)
-            std::shared_ptr<ExplorationObjective> objective;     ///< K_d, K_nu, K_a (null unless ready)
-            std::shared_ptr<ExplorationEvaluator> evaluator;     ///< the candidate evaluation solve() uses
-            GoalGenerator::Result goals;                         ///< goal generation's result
+            std::shared_ptr<const PlanningMap> map;  ///< the snapshot at g_res
+            /** @brief Lidar model (r_s, theta_s, l_s) on the snapshot (null after an invalid start). */
+            std::shared_ptr<const SensorVisibility> visibility;
+            std::shared_ptr<const InformationGain> gain;      ///< nu of paths (null after an invalid start)
+            std::shared_ptr<MultiGoalRegion> goalRegion;      ///< the goals (null unless ready)
+            std::shared_ptr<ExplorationObjective> objective;  ///< K_d, K_nu, K_a (null unless ready)
+            /** @brief The candidate evaluation solve() uses (null unless ready). */
+            std::shared_ptr<ExplorationEvaluator> evaluator;
+            GoalGenerator::Result goals;  ///< goal generation's result
         };
 
         /**
