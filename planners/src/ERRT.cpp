@@ -683,3 +683,25 @@ void errt::ERRT::getPlannerData(ob::PlannerData &data) const
             data.addEdge(ob::PlannerDataVertex(m->parent->state), ob::PlannerDataVertex(m->state));
     }
 }
+
+const char *errt::toString(ERRT::Outcome outcome)
+{
+    switch (outcome)
+    {
+        case ERRT::Outcome::None:
+            return "none";
+        case ERRT::Outcome::InvalidStart:
+            return "invalid_start";
+        case ERRT::Outcome::NoGoals:
+            return "no_goals";
+        case ERRT::Outcome::NoGoalReached:
+            return "no_goal_reached";
+        case ERRT::Outcome::Interrupted:
+            return "interrupted";
+        case ERRT::Outcome::Selected:
+            return "selected";
+        case ERRT::Outcome::InvalidSettings:
+            return "invalid_settings";
+    }
+    return "unknown";
+}

@@ -247,6 +247,6 @@ const char *errt::toString(GoalGenerator::Status status)
         case GoalGenerator::Status::Partial:
             return "partial";
         default:
-            return "no-goal-exists";
+            return "no_goal_exists";
     }
 }

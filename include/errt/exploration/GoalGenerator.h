@@ -115,6 +115,6 @@ namespace errt
         std::vector<std::uint32_t> freeVoxels_;  // linear indices of the free voxels whose box meets bounds()
     };
 
-    /** @brief "ok", "partial" or "no-goal-exists". */
+    /** @brief "ok", "partial" or "no_goal_exists" (underscores, as every toString() of errt). */
     const char *toString(GoalGenerator::Status status);
 }  // namespace errt

@@ -270,5 +270,5 @@ TEST(GoalGenerator, BadParametersGiveClearErrors)
     GoalGenerator gen(map, std::make_shared<LidarModel>());
     EXPECT_THROW(gen.generate(Vector3d(std::nan(""), 0, 0), 1), errt::Exception);
     EXPECT_THROW(GoalGenerator(std::shared_ptr<const errt::SensorVisibility>()), errt::Exception);
-    EXPECT_STREQ(errt::toString(GoalGenerator::Status::NoGoalExists), "no-goal-exists");
+    EXPECT_STREQ(errt::toString(GoalGenerator::Status::NoGoalExists), "no_goal_exists");
 }

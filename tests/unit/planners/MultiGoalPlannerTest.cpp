@@ -23,6 +23,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -648,4 +651,19 @@ TEST(ERRTMultiGoal, BadValuesFromRRTstarsSettersAreRefusedBySolve)
     errt::test::OmplLogCapture capture;
     EXPECT_EQ(fresh->ob::Planner::solve(10.0), ob::PlannerStatus::ABORT);
     EXPECT_EQ(fresh->getRange(), -3.0);
+}
+
+TEST(ERRTMultiGoal, EveryOutcomeHasItsOwnName)
+{
+    using O = errt::ERRT::Outcome;
+    std::set<std::string> names;
+    for (const O o :
+         {O::None, O::InvalidStart, O::NoGoals, O::NoGoalReached, O::Interrupted, O::Selected, O::InvalidSettings})
+    {
+        const std::string name = errt::toString(o);
+        EXPECT_EQ(name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_"), std::string::npos) << name;
+        EXPECT_NE(name, "unknown");
+        EXPECT_TRUE(names.insert(name).second) << name << " twice";
+    }
+    EXPECT_STREQ(errt::toString(O::NoGoalReached), "no_goal_reached");
 }

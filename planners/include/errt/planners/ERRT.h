@@ -232,4 +232,8 @@ namespace errt
         std::atomic<double> bestCostProgress_;
         std::atomic<double> gainProgress_;
     };
+
+    /** @brief "none", "invalid_start", "no_goals", "no_goal_reached", "interrupted", "selected" or
+     * "invalid_settings". */
+    const char *toString(ERRT::Outcome outcome);
 }  // namespace errt
