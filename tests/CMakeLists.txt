@@ -172,10 +172,12 @@ add_test(NAME umbrella_header COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/UmbrellaHeaderTest.cmake)
 
 # Every public declaration is documented and the docs' links resolve: Doxygen warns of nothing
-# (tests/docs/DoxygenWarningsTest.cmake). Doxygen is one of the project's packages (dev.sh).
+# (tests/docs/DoxygenWarningsTest.cmake). Doxygen is one of the project's packages (dev.sh); without it the test is
+# left out.
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
   add_test(NAME docs_doxygen_no_warnings COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
-    -DDOXYFILE=${PROJECT_BINARY_DIR}/docs/Doxyfile.docs -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenWarningsTest.cmake)
+    -DDOXYFILE=${PROJECT_BINARY_DIR}/docs/Doxyfile.docs -DOUT=${CMAKE_CURRENT_BINARY_DIR}/docs_doxygen
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/DoxygenWarningsTest.cmake)
   set_tests_properties(docs_doxygen_no_warnings PROPERTIES LABELS docs)
 endif()

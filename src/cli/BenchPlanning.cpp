@@ -190,14 +190,16 @@ namespace
                                note("start");
                                s.start = yamlVector(file, "start", n, 3);
                            }},
-                          {"bounds", [&](const YAML::Node &n) {
+                          {"bounds",
+                           [&](const YAML::Node &n) {
                                note("bounds");
                                const Eigen::VectorXd b = yamlVector(file, "bounds", n, 6);
                                s.bounds.min = b.head<3>();
                                s.bounds.max = b.tail<3>();
                                if (!s.bounds.isValid())
                                    throw CliError(yamlWhere(file, "bounds", n) + ": max must exceed min on every axis");
-                           }}});
+                           }}},
+                         {"world"});  // documentation only: it may be empty
             for (const char *key : {"name", "file", "explored", "start", "bounds"})
                 require(given.count(key) == 1, file + ":" + line + ": the snapshot has no '" + key +
                                                    "' (each needs name, file, explored, start, bounds)");

@@ -83,17 +83,19 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
              for (const auto &entry : n)
              {
                  const std::string name = errt::cli::yamlKey(s, entry.first);
+                 const std::string key = "solver.ipopt." + name;
+                 errt::cli::yamlRequireValue(s, key, entry.first, entry.second);
+                 const std::string where = yamlWhere(s, key, entry.second);
                  if (!entry.second.IsScalar())
-                     throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) + ": expected a single value");
+                     throw CliError(where + ": expected a single value");
                  if (name == "mu_init" || name == "warm_start_init_point")
-                     throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
+                     throw CliError(where +
                                     ": set at every solve; use solver.initial_barrier, solver.warm_start_barrier "
                                     "or solver.warm_start_multipliers");
                  if (name == "linear_solver")
-                     throw CliError(yamlWhere(s, "solver.ipopt." + name, entry.second) +
-                                    ": use solver.linear_solver (frontal or mumps)");
+                     throw CliError(where + ": use solver.linear_solver (frontal or mumps)");
                  o.ipoptOptions[name] = entry.second.Scalar();
-                 config.ipoptOptionWhere[name] = yamlWhere(s, "solver.ipopt." + name, entry.second);
+                 config.ipoptOptionWhere[name] = where;
              }
          }},
     };
@@ -118,8 +120,8 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
     };
 
     if (node.IsNull())
-        return config;  // an empty file: all defaults
-    yamlParseMap(node, s, "", top);
+        return config;                           // an empty file: all defaults
+    yamlParseMap(node, s, "", top, {"solver"});  // an empty `solver:` keeps the solver's defaults
 
     std::string error;
     if (!m.isValid(&error))

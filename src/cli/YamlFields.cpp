@@ -297,7 +297,7 @@ void errt::cli::yamlRequireValue(const std::string &source, const std::string &k
 }
 
 void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
-                             const YamlHandlers &handlers)
+                             const YamlHandlers &handlers, const std::set<std::string> &mayBeEmpty)
 {
     if (node.IsNull())
         return;
@@ -315,7 +315,8 @@ void errt::cli::yamlParseMap(const YAML::Node &node, const std::string &source, 
         const auto it = handlers.find(key);
         if (it != handlers.end())
         {
-            yamlRequireValue(source, what.empty() ? key : what + "." + key, entry.first, entry.second);
+            if (mayBeEmpty.count(key) == 0)
+                yamlRequireValue(source, what.empty() ? key : what + "." + key, entry.first, entry.second);
             it->second(entry.second);
             continue;
         }

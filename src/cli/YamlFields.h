@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,10 +68,12 @@ namespace errt::cli
      * @brief Strict map parsing: calls the handler of every key of the map @p node; an unknown key is a CliError
      * naming it and @p source and suggesting the closest known key. @p what names the map in messages and prefixes
      * its keys ("what.key"); empty for the top level of a file. A null @p node (an empty map) calls no handler. A key
-     * given twice is an error (yamlRejectDuplicateKeys()), and so is a key without a value (yamlRequireValue()).
+     * given twice is an error (yamlRejectDuplicateKeys()), and so is a key without a value (yamlRequireValue()),
+     * unless it is one of @p mayBeEmpty (a section whose handler takes an empty one as all defaults, or a key that is
+     * documentation only).
      */
     void yamlParseMap(const YAML::Node &node, const std::string &source, const std::string &what,
-                      const YamlHandlers &handlers);
+                      const YamlHandlers &handlers, const std::set<std::string> &mayBeEmpty = {});
     /**
      * @brief Parse the YAML text @p text, named @p source in messages; CliError naming the line of invalid YAML, and
      * when the text holds more than one document (yaml-cpp would read the first alone).

@@ -49,14 +49,18 @@ bool errt::OctoMapValidityChecker::isValid(const ompl::base::State *state) const
 double errt::OctoMapValidityChecker::clearance(const ompl::base::State *state) const
 {
     const Eigen::Vector3d p = position_.position(state);
-    // Outside the bounds the state is invalid: minus its distance to them, whatever the voxels around it.
-    double outside = map_->bounds().distanceOutside(p);
-    if (spaceIsNotMap_)
-        outside = std::max(outside, space_.distanceOutside(p));
-    if (std::isnan(outside))
+    // Outside the bounds the state is invalid: minus its distance to them, whatever the voxels around it (at least
+    // the least normal double, for a point so close that the distance's square underflows).
+    if (!p.allFinite())
         return -std::numeric_limits<double>::infinity();
-    if (outside > 0.0)
-        return -outside;
+    const bool inside = map_->inBounds(p) && (!spaceIsNotMap_ || space_.contains(p));
+    if (!inside)
+    {
+        double outside = map_->bounds().distanceOutside(p);
+        if (spaceIsNotMap_)
+            outside = std::max(outside, space_.distanceOutside(p));
+        return -std::max(outside, std::numeric_limits<double>::min());
+    }
     return map_->distanceToBlocked(p) - map_->robotRadius();
 }
 

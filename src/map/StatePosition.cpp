@@ -42,9 +42,13 @@ void errt::StatePosition::setPosition(ompl::base::State *state, const Eigen::Vec
 
 errt::Bounds errt::StatePosition::positionBounds(const ompl::base::StateSpace &space) const
 {
-    const ompl::base::RealVectorBounds &b = kind_ == Kind::SE3
-                                                ? space.as<ompl::base::SE3StateSpace>()->getBounds()
-                                                : space.as<ompl::base::RealVectorStateSpace>()->getBounds();
+    // The kind is checked again: another space than the one given at construction is an error, not a bad cast.
+    const auto *se3 = dynamic_cast<const ompl::base::SE3StateSpace *>(&space);
+    const auto *rv = dynamic_cast<const ompl::base::RealVectorStateSpace *>(&space);
+    if (kind_ == Kind::SE3 ? se3 == nullptr : (rv == nullptr || space.getDimension() != 3))
+        throw Exception("StatePosition::positionBounds: state space '" + space.getName() +
+                        "' is not of the kind this StatePosition was made for");
+    const ompl::base::RealVectorBounds &b = se3 != nullptr ? se3->getBounds() : rv->getBounds();
     Bounds bounds;
     for (int i = 0; i < 3; ++i)
     {

@@ -224,6 +224,14 @@ elseif(CASE STREQUAL "bad_input")
              "    bounds: [0, 0, 0, 2, 2, 2]\n")
   run("--index: /[^ ]*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
       --out "${WORK}/out")
+  # `world:` is documentation and may be empty; any other key needs a value, named at its own line.
+  file(WRITE "${WORK}/idx.yaml" "snapshots:\n  - name: a\n    world:\n    file: a.bt\n    start: [1, 1, 1]\n"
+             "    bounds: [0, 0, 0, 2, 2, 2]\n")
+  run("--index: /[^ ]*idx.yaml:2: the snapshot has no 'explored'" bench planning --index "${WORK}/idx.yaml"
+      --out "${WORK}/out")
+  file(WRITE "${WORK}/idx.yaml" "snapshots:\n  - name: a\n    explored:\n    file: a.bt\n")
+  run("--index: /[^ ]*idx.yaml:3: key 'snapshots.explored': has no value\n" bench planning
+      --index "${WORK}/idx.yaml" --out "${WORK}/out")
   run("--runs: Value 0 not in range 1 to 1000000 " bench planning --runs 0 --out "${WORK}/out")
   # A snapshot's name names its log: one given twice lost a log, one with '/' wrote it elsewhere.
   file(WRITE "${WORK}/twice.yaml" "snapshots:\n"

@@ -278,6 +278,12 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   file(WRITE "${WORK}/empty_ipopt.yaml" "solver:\n  ipopt:\n\nn_p: 10\n")
   run("--config: .*empty_ipopt.yaml:2: key 'solver.ipopt': has no value\n" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/empty_ipopt.yaml")
+  file(WRITE "${WORK}/empty_option.yaml" "solver:\n  ipopt:\n    tol:\n")
+  run("--config: .*empty_option.yaml:3: key 'solver.ipopt.tol': has no value\n" nmpc --path "${WORK}/line.csv"
+      --config "${WORK}/empty_option.yaml")
+  # An empty `solver:` section keeps the solver's defaults.
+  file(WRITE "${WORK}/empty_solver.yaml" "n_p: 10\nsolver:\n")
+  run(ok nmpc --path "${WORK}/line.csv" --config "${WORK}/empty_solver.yaml")
   file(WRITE "${WORK}/scalar_solver.yaml" "n_p: 10\nsolver: 3\n")
   run("--config: .*scalar_solver.yaml:2: 'solver' must be a map of keys to values\n" nmpc --path "${WORK}/line.csv"
       --config "${WORK}/scalar_solver.yaml")

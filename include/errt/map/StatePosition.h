@@ -33,7 +33,10 @@ namespace errt
         /** @brief Set the position of @p state (SE3 rotation is left unchanged). */
         void setPosition(ompl::base::State *state, const Eigen::Vector3d &p) const;
 
-        /** @brief The position bounds of @p space, the space this was built for (its RealVector or SE3 bounds). */
+        /**
+         * @brief The position bounds of @p space, a space of the kind this was built for (its RealVector or SE3
+         * bounds). @throws errt::Exception for a space of another kind.
+         */
         Bounds positionBounds(const ompl::base::StateSpace &space) const;
 
         /** @brief The kind of space resolved at construction. */

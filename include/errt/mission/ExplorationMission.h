@@ -42,8 +42,10 @@ namespace errt
     public:
         /**
          * @brief Called after every planning call with the log so far and the summary so far: every count and figure
-         * up to that call. The outcome and its message are set when the mission ends (until then the outcome is
-         * MissionSummary's default).
+         * up to that call. The outcome and its message describe the end: while the mission runs the message is empty
+         * and the outcome is MissionSummary's default (Stalled), except in the callback of the call that ends the
+         * mission as Complete or Stalled, where both are set already (TimeLimit, Collision and Stopped are set
+         * after the last callback).
          */
         using Progress = std::function<void(const MissionLog &, const MissionSummary &)>;
         /**

@@ -86,7 +86,8 @@ namespace errt
         /**
          * @brief Not available: the weights are fixed at construction (validated there, and the gain component holds
          * its own K_nu). Build another objective for other weights. (Through a MultiOptimizationObjective pointer
-         * the base's setter is still reachable; its effect on this objective is undefined.)
+         * the base's setter is still reachable: the weight getters and boundTerms() then use the new weight, while
+         * gainObjective() keeps the K_nu of construction.)
          */
         void setObjectiveWeight(unsigned int index, double weight) = delete;
 

@@ -36,6 +36,9 @@
 
 #include <gtest/gtest.h>
 
+#include <type_traits>
+#include <utility>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -105,6 +108,19 @@ namespace
         }
     };
 }  // namespace
+
+/** Whether T has a callable setObjectiveWeight(unsigned, double). */
+template <typename T, typename = void>
+struct HasWeightSetter : std::false_type
+{
+};
+template <typename T>
+struct HasWeightSetter<T, std::void_t<decltype(std::declval<T &>().setObjectiveWeight(0u, 1.0))>> : std::true_type
+{
+};
+// The weights are fixed at construction: the base's setter left the gain component's K_nu behind.
+static_assert(HasWeightSetter<ompl::base::MultiOptimizationObjective>::value, "the detection works");
+static_assert(!HasWeightSetter<errt::ExplorationObjective>::value, "ExplorationObjective's weights are fixed");
 
 TEST(ExplorationObjective, IsAMultiObjectiveWhoseTreeCostIsTheWeightedLength)
 {
