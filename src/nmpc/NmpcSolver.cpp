@@ -31,6 +31,49 @@ namespace
 {
     using Status = errt::NmpcSummary::Status;
 
+    /** The values Ipopt accepts for @p o, from its registry: "a number > 0", "an integer in [0, 12]", "one of yes, no".
+     */
+    std::string acceptedValues(const Ipopt::RegisteredOption &o)
+    {
+        std::ostringstream out;
+        out.imbue(std::locale::classic());
+        if (o.Type() == Ipopt::OT_String)
+        {
+            out << "one of";
+            const char *separator = " ";
+            for (const Ipopt::RegisteredOption::string_entry &e : o.GetValidStrings())
+            {
+                out << separator << e.value_;
+                separator = ", ";
+            }
+            return out.str();
+        }
+        const bool number = o.Type() == Ipopt::OT_Number;
+        out << (number ? "a number" : "an integer");
+        const auto text = [&](double v, int i) {
+            std::ostringstream t;
+            t.imbue(std::locale::classic());
+            if (number)
+                t << v;
+            else
+                t << i;
+            return t.str();
+        };
+        const std::string lower = text(o.LowerNumber(), o.LowerInteger());
+        // An integer option is an int, whatever Ipopt registered.
+        const bool hasUpper = o.HasUpper() || !number;
+        const std::string upper =
+            text(o.UpperNumber(), o.HasUpper() ? o.UpperInteger() : std::numeric_limits<int>::max());
+        const bool lowerStrict = number && o.LowerStrict(), upperStrict = number && o.UpperStrict();
+        if (o.HasLower() && hasUpper)
+            out << " in " << (lowerStrict ? "(" : "[") << lower << ", " << upper << (upperStrict ? ")" : "]");
+        else if (o.HasLower())
+            out << (lowerStrict ? " > " : " >= ") << lower;
+        else if (hasUpper)
+            out << (upperStrict ? " < " : " <= ") << upper;
+        return out.str();
+    }
+
     Status mapStatus(Ipopt::ApplicationReturnStatus status)
     {
         switch (status)
@@ -488,26 +531,32 @@ private:
         Ipopt::SmartPtr<Ipopt::OptionsList> opts = app_->Options();
         std::istringstream in(value);
         in.imbue(std::locale::classic());  // "0.5" whatever the process's locale
+        // The value is checked against Ipopt's registry first: Ipopt's own message on a refused value goes to
+        // stdout (into `errt nmpc --json`'s output), and says less.
         bool ok = false;
         switch (option->Type())
         {
             case Ipopt::OT_Number:
             {
                 double v = 0.0;
-                ok = static_cast<bool>(in >> v) && in.eof() && opts->SetNumericValue(name, v);
+                ok = static_cast<bool>(in >> v) && in.eof() && option->IsValidNumberSetting(v) &&
+                     opts->SetNumericValue(name, v);
                 break;
             }
             case Ipopt::OT_Integer:
             {
                 long v = 0;
-                ok = static_cast<bool>(in >> v) && in.eof() && opts->SetIntegerValue(name, static_cast<int>(v));
+                ok = static_cast<bool>(in >> v) && in.eof() && v >= std::numeric_limits<int>::min() &&
+                     v <= std::numeric_limits<int>::max() && option->IsValidIntegerSetting(static_cast<int>(v)) &&
+                     opts->SetIntegerValue(name, static_cast<int>(v));
                 break;
             }
             default:
-                ok = opts->SetStringValue(name, value);
+                ok = option->IsValidStringSetting(value) && opts->SetStringValue(name, value);
         }
         if (!ok)
-            throw IpoptOptionError(name, "NmpcSolver: invalid value '" + value + "' for Ipopt option '" + name + "'");
+            throw IpoptOptionError(name, "NmpcSolver: invalid value '" + value + "' for Ipopt option '" + name + "' (" +
+                                             acceptedValues(*option) + ")");
         return true;
     }
 

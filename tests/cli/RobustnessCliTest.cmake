@@ -272,8 +272,24 @@ elseif(CASE STREQUAL "nmpc_bad_config")
   run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/unknown_ipopt.yaml")
   file(WRITE "${WORK}/bad_ipopt.yaml" "solver:\n  ipopt:\n    tol: 1e-6\n    max_iter: abc\n")
   string(CONCAT expected "--config: .*bad_ipopt.yaml:4: key 'solver.ipopt.max_iter': "
-                "NmpcSolver: invalid value 'abc' for Ipopt option 'max_iter'\n")
+                "NmpcSolver: invalid value 'abc' for Ipopt option 'max_iter' \\(an integer in \\[0, 2147483647\\]\\)\n")
   run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/bad_ipopt.yaml")
+  # A value Ipopt's registry refuses says what it accepts, and leaves stdout (the JSON) empty: Ipopt printed its
+  # own message there. An integer beyond int is refused (it was wrapped: 4294967297 iterations became 1).
+  file(WRITE "${WORK}/range_ipopt.yaml" "solver:\n  ipopt:\n    tol: -1\n")
+  string(CONCAT expected "--config: .*range_ipopt.yaml:3: key 'solver.ipopt.tol': "
+                "NmpcSolver: invalid value '-1' for Ipopt option 'tol' \\(a number > 0\\)\n")
+  run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/range_ipopt.yaml" --json)
+  if(NOT OUT STREQUAL "")
+    message(FATAL_ERROR "a refused Ipopt value wrote to stdout:\n${OUT}")
+  endif()
+  file(WRITE "${WORK}/wrap_ipopt.yaml" "solver:\n  ipopt:\n    max_iter: 4294967297\n")
+  run("--config: .*wrap_ipopt.yaml:3: .*invalid value '4294967297' for Ipopt option 'max_iter'" nmpc
+      --path "${WORK}/line.csv" --config "${WORK}/wrap_ipopt.yaml")
+  file(WRITE "${WORK}/choice_ipopt.yaml" "solver:\n  ipopt:\n    mu_strategy: fast\n")
+  string(CONCAT expected "--config: .*choice_ipopt.yaml:3: .*invalid value 'fast' for Ipopt option 'mu_strategy' "
+                "\\(one of monotone, adaptive\\)\n")
+  run("${expected}" nmpc --path "${WORK}/line.csv" --config "${WORK}/choice_ipopt.yaml")
   # An empty value is named at its key's line (the parser marks it at the next key's).
   file(WRITE "${WORK}/empty_ipopt.yaml" "solver:\n  ipopt:\n\nn_p: 10\n")
   run("--config: .*empty_ipopt.yaml:2: key 'solver.ipopt': has no value\n" nmpc --path "${WORK}/line.csv"

@@ -314,7 +314,8 @@ TEST(NmpcSolver, AnIpoptOptionItCannotApplyIsNamedByIpoptOptionError)
 {
     // The option's name, for a caller that read it from a file: unknown, a value Ipopt refuses, set by the solver.
     const std::vector<std::pair<std::string, std::string>> refused{
-        {"no_such_option", "1"}, {"max_iter", "abc"}, {"tol", "-1"}, {"mu_init", "0.1"}, {"linear_solver", "mumps"}};
+        {"no_such_option", "1"},    {"max_iter", "abc"},        {"tol", "-1"},          {"mu_init", "0.1"},
+        {"linear_solver", "mumps"}, {"max_iter", "4294967297"}, {"mu_strategy", "fast"}};
     for (const auto &[name, value] : refused)
     {
         errt::NmpcOptions options;
@@ -330,6 +331,18 @@ TEST(NmpcSolver, AnIpoptOptionItCannotApplyIsNamedByIpoptOptionError)
             EXPECT_EQ(e.option(), name) << e.what();
             EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
         }
+    }
+    // A refused value says what Ipopt's registry accepts.
+    errt::NmpcOptions tol;
+    tol.ipoptOptions["tol"] = "0";
+    try
+    {
+        errt::NmpcSolver solver(uav(), tol);
+        ADD_FAILURE() << "tol 0 accepted";
+    }
+    catch (const errt::IpoptOptionError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("(a number > 0)"), std::string::npos) << e.what();
     }
     // Other invalid options are plain errt::Exception.
     errt::NmpcOptions horizon;
