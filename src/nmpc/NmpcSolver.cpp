@@ -50,27 +50,29 @@ namespace
         }
         const bool number = o.Type() == Ipopt::OT_Number;
         out << (number ? "a number" : "an integer");
-        const auto text = [&](double v, int i) {
+        // Only the bounds that are registered are read: Ipopt leaves the others (and their strictness) uninitialised.
+        // An integer option is an int, whatever Ipopt registered.
+        const auto text = [&](bool lowerSide) {
             std::ostringstream t;
             t.imbue(std::locale::classic());
             if (number)
-                t << v;
+                t << (lowerSide ? o.LowerNumber() : o.UpperNumber());
+            else if (lowerSide)
+                t << o.LowerInteger();
             else
-                t << i;
+                t << (o.HasUpper() ? o.UpperInteger() : std::numeric_limits<int>::max());
             return t.str();
         };
-        const std::string lower = text(o.LowerNumber(), o.LowerInteger());
-        // An integer option is an int, whatever Ipopt registered.
-        const bool hasUpper = o.HasUpper() || !number;
-        const std::string upper =
-            text(o.UpperNumber(), o.HasUpper() ? o.UpperInteger() : std::numeric_limits<int>::max());
-        const bool lowerStrict = number && o.LowerStrict(), upperStrict = number && o.UpperStrict();
-        if (o.HasLower() && hasUpper)
-            out << " in " << (lowerStrict ? "(" : "[") << lower << ", " << upper << (upperStrict ? ")" : "]");
-        else if (o.HasLower())
-            out << (lowerStrict ? " > " : " >= ") << lower;
+        const bool hasLower = o.HasLower(), hasUpper = o.HasUpper() || !number;
+        const bool lowerStrict = number && hasLower && o.LowerStrict();
+        const bool upperStrict = number && o.HasUpper() && o.UpperStrict();
+        if (hasLower && hasUpper)
+            out << " in " << (lowerStrict ? "(" : "[") << text(true) << ", " << text(false)
+                << (upperStrict ? ")" : "]");
+        else if (hasLower)
+            out << (lowerStrict ? " > " : " >= ") << text(true);
         else if (hasUpper)
-            out << (upperStrict ? " < " : " <= ") << upper;
+            out << (upperStrict ? " < " : " <= ") << text(false);
         return out.str();
     }
 
