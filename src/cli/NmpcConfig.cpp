@@ -14,6 +14,7 @@ namespace
     using errt::cli::yamlChoice;
     using errt::cli::yamlInteger;
     using errt::cli::yamlNumber;
+    using errt::cli::yamlRequireValue;
     using errt::cli::yamlVector;
     using errt::cli::yamlWhere;
 
@@ -84,7 +85,7 @@ errt::cli::NmpcConfig errt::cli::parseNmpcConfig(const YAML::Node &node, const s
              {
                  const std::string name = errt::cli::yamlKey(s, entry.first);
                  const std::string key = "solver.ipopt." + name;
-                 errt::cli::yamlRequireValue(s, key, entry.first, entry.second);
+                 yamlRequireValue(s, key, entry.first, entry.second);
                  const std::string where = yamlWhere(s, key, entry.second);
                  if (!entry.second.IsScalar())
                      throw CliError(where + ": expected a single value");

@@ -4,6 +4,7 @@
 #include <errt/nmpc/IpoptOptionError.h>
 
 #include "MultipleShootingProblem.h"
+#include "common/MessageText.h"
 #include "SingleShootingProblem.h"
 #include "IpoptLinearSolver.h"
 #include "NmpcTnlp.h"
@@ -35,45 +36,39 @@ namespace
      */
     std::string acceptedValues(const Ipopt::RegisteredOption &o)
     {
-        std::ostringstream out;
-        out.imbue(std::locale::classic());
+        std::string out;
         if (o.Type() == Ipopt::OT_String)
         {
-            out << "one of";
+            out = "one of";
             const char *separator = " ";
             for (const Ipopt::RegisteredOption::string_entry &e : o.GetValidStrings())
             {
-                out << separator << e.value_;
+                out += separator + e.value_;
                 separator = ", ";
             }
-            return out.str();
+            return out;
         }
         const bool number = o.Type() == Ipopt::OT_Number;
-        out << (number ? "a number" : "an integer");
         // Only the bounds that are registered are read: Ipopt leaves the others (and their strictness) uninitialised.
         // An integer option is an int, whatever Ipopt registered.
-        const auto text = [&](bool lowerSide) {
-            std::ostringstream t;
-            t.imbue(std::locale::classic());
-            if (number)
-                t << (lowerSide ? o.LowerNumber() : o.UpperNumber());
-            else if (lowerSide)
-                t << o.LowerInteger();
-            else
-                t << (o.HasUpper() ? o.UpperInteger() : std::numeric_limits<int>::max());
-            return t.str();
-        };
         const bool hasLower = o.HasLower(), hasUpper = o.HasUpper() || !number;
+        const std::string lower = !hasLower ? ""
+                                  : number  ? errt::detail::numberText(o.LowerNumber())
+                                            : std::to_string(o.LowerInteger());
+        const std::string upper =
+            !hasUpper ? ""
+            : number  ? errt::detail::numberText(o.UpperNumber())
+                      : std::to_string(o.HasUpper() ? o.UpperInteger() : std::numeric_limits<int>::max());
         const bool lowerStrict = number && hasLower && o.LowerStrict();
         const bool upperStrict = number && o.HasUpper() && o.UpperStrict();
+        out = number ? "a number" : "an integer";
         if (hasLower && hasUpper)
-            out << " in " << (lowerStrict ? "(" : "[") << text(true) << ", " << text(false)
-                << (upperStrict ? ")" : "]");
+            out += std::string(" in ") + (lowerStrict ? "(" : "[") + lower + ", " + upper + (upperStrict ? ")" : "]");
         else if (hasLower)
-            out << (lowerStrict ? " > " : " >= ") << text(true);
+            out += (lowerStrict ? " > " : " >= ") + lower;
         else if (hasUpper)
-            out << (upperStrict ? " < " : " <= ") << text(false);
-        return out.str();
+            out += (upperStrict ? " < " : " <= ") + upper;
+        return out;
     }
 
     Status mapStatus(Ipopt::ApplicationReturnStatus status)
